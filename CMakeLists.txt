@@ -1,0 +1,86 @@
+cmake_minimum_required(VERSION 3.25)
+project(imbbop VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Ideal-model-based behavior outcome prediction for simulated robot soccer")
+
+option(IMBBOP_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
+option(IMBBOP_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
+option(IMBBOP_TOOLS "Build the imbbop command-line program" ${PROJECT_IS_TOP_LEVEL})
+option(IMBBOP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(IMBBOP_WERROR "Treat warnings as errors" ON)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(GNUInstallDirs)
+
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+# common compile settings for every imbbop target
+add_library(imbbop_options INTERFACE)
+target_compile_options(imbbop_options INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+  # determinism: no fused multiply-add, so every machine computes the same bits
+  -ffp-contract=off
+  $<$<BOOL:${IMBBOP_WERROR}>:-Werror>
+  $<$<BOOL:${IMBBOP_SANITIZE}>:-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all>)
+target_link_options(imbbop_options INTERFACE
+  $<$<BOOL:${IMBBOP_SANITIZE}>:-fsanitize=address,undefined>)
+
+# imbbop_add_layer(NAME SOURCES... DEPS ...): one library target per design.md layer
+function(imbbop_add_layer name)
+  cmake_parse_arguments(L "" "" "SOURCES;DEPS" ${ARGN})
+  add_library(imbbop_${name} ${L_SOURCES})
+  add_library(imbbop::${name} ALIAS imbbop_${name})
+  set_target_properties(imbbop_${name} PROPERTIES EXPORT_NAME ${name} POSITION_INDEPENDENT_CODE ON)
+  target_include_directories(imbbop_${name} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(imbbop_${name} PUBLIC ${L_DEPS} PRIVATE $<BUILD_INTERFACE:imbbop_options>)
+  install(TARGETS imbbop_${name} EXPORT imbbopTargets
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+endfunction()
+
+imbbop_add_layer(geom SOURCES src/geom/vec2.cc)
+imbbop_add_layer(sim
+  SOURCES src/sim/params.cc src/sim/play_mode.cc src/sim/rng.cc src/sim/world.cc src/sim/step.cc
+          src/sim/referee.cc
+  DEPS imbbop::geom)
+imbbop_add_layer(io
+  SOURCES src/io/server_conf.cc src/io/protocol.cc src/io/trace.cc
+  DEPS imbbop::sim PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
+
+install(DIRECTORY include/imbbop DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT imbbopTargets NAMESPACE imbbop:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/imbbop)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(cmake/imbbopConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/imbbopConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/imbbop)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/imbbopConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/imbbopConfig.cmake ${PROJECT_BINARY_DIR}/imbbopConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/imbbop)
+
+if(IMBBOP_TOOLS)
+  find_package(CLI11 REQUIRED)
+  add_executable(imbbop
+    tools/imbbop/main.cc tools/imbbop/cmd_demo.cc tools/imbbop/cmd_params.cc
+    tools/imbbop/cmd_conformance.cc)
+  target_compile_definitions(imbbop PRIVATE IMBBOP_VERSION="${PROJECT_VERSION}")
+  target_link_libraries(imbbop PRIVATE imbbop::sim imbbop::io CLI11::CLI11 fmt::fmt imbbop_options)
+  install(TARGETS imbbop RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+
+if(IMBBOP_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(IMBBOP_BENCH)
+  add_subdirectory(bench)
+endif()

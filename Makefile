@@ -1,0 +1,44 @@
+# imbbop: the two Quick start commands (make run, make test) and a few helpers.
+# Every target installs what is missing (scripts/setup.sh) and builds in Release first.
+
+BUILD      ?= build
+BUILD_ASAN ?= build-asan
+JOBS       ?= $(shell nproc 2>/dev/null || echo 2)
+CMAKE_ARGS ?=
+
+.PHONY: all setup configure build run test test-sanitize bench format clean
+
+all: build
+
+setup:
+	@bash scripts/setup.sh
+
+$(BUILD)/CMakeCache.txt: | setup
+	cmake -S . -B $(BUILD) -DCMAKE_BUILD_TYPE=Release $(CMAKE_ARGS)
+
+configure: setup $(BUILD)/CMakeCache.txt
+
+build: configure
+	cmake --build $(BUILD) -j $(JOBS)
+
+# the main job (for now: the simulator demonstration)
+run: build
+	./$(BUILD)/imbbop demo
+
+test: build
+	ctest --test-dir $(BUILD) -j $(JOBS) --output-on-failure
+
+# the tests under AddressSanitizer and UndefinedBehaviorSanitizer
+test-sanitize: setup
+	cmake -S . -B $(BUILD_ASAN) -DCMAKE_BUILD_TYPE=RelWithDebInfo -DIMBBOP_SANITIZE=ON $(CMAKE_ARGS)
+	cmake --build $(BUILD_ASAN) -j $(JOBS)
+	ctest --test-dir $(BUILD_ASAN) -j $(JOBS) --output-on-failure
+
+bench: build
+	./$(BUILD)/imbbop_bench
+
+format:
+	find include src tools tests bench -name '*.h' -o -name '*.cc' | xargs clang-format -i
+
+clean:
+	rm -rf $(BUILD) $(BUILD_ASAN)

@@ -1,0 +1,39 @@
+// Reading and writing parameters in the syntax rcssserver 19 writes (server.conf, player.conf).
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "imbbop/sim/params.h"
+
+namespace imbbop::io {
+
+// A malformed line or an impossible value: what() is "FILE:LINE: key: problem".
+class ConfError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Applies the `prefix::key = value` lines of text (file named source in messages) to params.
+// Comments (#, //, /* */) and blank lines are skipped. Keys rcssserver knows but the simulator
+// does not use go to params.other; unknown keys are appended to warnings as "FILE:LINE: ...".
+// Throws ConfError on a malformed line, a non-numeric value for a numeric key, or a value that
+// breaks its check (e.g. a negative decay or a zero speed max).
+void ApplyConfText(std::string_view text, std::string_view source, Params& params,
+                   std::vector<std::string>& warnings);
+
+// ApplyConfText on the contents of path; throws ConfError if it cannot be read.
+void ApplyConfFile(const std::string& path, Params& params, std::vector<std::string>& warnings);
+
+// Applies one `server::key` / `player::key` option given as name and value text, as a trace
+// header or a command line gives them (e.g. "server::ball_speed_max", "2.7").
+void ApplyOption(std::string_view key, std::string_view value, std::string_view source,
+                 Params& params, std::vector<std::string>& warnings);
+
+// params in server.conf syntax, one "# server::name (unit, meaning)" comment and one
+// "server::name = value" line per parameter, then the kept other keys.
+std::string FormatServerConf(const Params& params);
+
+}  // namespace imbbop::io

@@ -1,0 +1,35 @@
+// The simulator's random generator: xoshiro256** seeded by splitmix64, identical on every
+// platform and compiler (no std:: distributions, whose output is implementation-defined).
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+namespace imbbop {
+
+class Rng {
+ public:
+  // A generator whose whole sequence is determined by seed.
+  explicit Rng(std::uint64_t seed = 0) { Seed(seed); }
+  // Restarts the sequence from seed.
+  void Seed(std::uint64_t seed);
+  // The next 64 random bits.
+  std::uint64_t Next();
+  // Uniform in [0, 1) with 53 random bits.
+  double Uniform() { return static_cast<double>(Next() >> 11) * 0x1.0p-53; }
+  // Uniform in [lo, hi) (lo when lo == hi), as rcssserver's drand(lo, hi).
+  double Uniform(double lo, double hi) { return lo + (hi - lo) * Uniform(); }
+  // True with probability p (p <= 0: never draws true; p >= 1: always).
+  bool Bernoulli(double p) { return Uniform() < p; }
+  // Uniform integer in [0, n) for n > 0 (Lemire's method, unbiased).
+  std::uint64_t Below(std::uint64_t n);
+  // A generator for stream k of this seed, independent of the draws made so far.
+  static Rng ForStream(std::uint64_t seed, std::uint64_t k);
+
+  bool operator==(const Rng&) const = default;
+
+ private:
+  std::array<std::uint64_t, 4> s_{};
+};
+
+}  // namespace imbbop

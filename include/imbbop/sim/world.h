@@ -1,0 +1,112 @@
+// The simulated world: a plain copyable value holding everything rcssserver's Stadium holds
+// that changes from cycle to cycle, including the random generator.
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "imbbop/geom/vec2.h"
+#include "imbbop/sim/play_mode.h"
+#include "imbbop/sim/rng.h"
+
+namespace imbbop {
+
+struct Params;
+
+// Players per team.
+inline constexpr int kTeamSize = 11;
+// Player slots: left 1..11 are slots 0..10, right 1..11 are slots 11..21.
+inline constexpr int kMaxPlayers = 2 * kTeamSize;
+// The slot of side's player unum (1..11).
+constexpr int SlotOf(Side side, int unum) {
+  return (side == Side::kLeft ? 0 : kTeamSize) + unum - 1;
+}
+
+// The ball.
+struct Ball {
+  Vec2 pos;    // m
+  Vec2 vel;    // m/cycle
+  Vec2 accel;  // m/cycle^2, pushed by kicks this cycle, cleared by the step
+};
+
+// Per-player command counters, as fullstate's (count ...) reports them.
+struct CommandCounts {
+  int kick = 0, dash = 0, turn = 0, catch_ = 0, move = 0, turn_neck = 0;
+};
+
+// One player slot.
+struct Player {
+  bool enabled = false;  // in the game
+  Side side = Side::kNeutral;
+  int unum = 0;          // 1..11
+  bool goalie = false;
+  Vec2 pos;              // m
+  Vec2 vel;              // m/cycle
+  Vec2 accel;            // m/cycle^2, from this cycle's dash
+  double body = 0.0;     // deg, global body direction (committed at the last step)
+  double body_next = 0.0;  // deg, body direction a turn this cycle has set (= body otherwise)
+  double neck = 0.0;     // deg, neck relative to the body (committed)
+  double neck_next = 0.0;  // deg, neck after this cycle's turn_neck
+  double stamina = 0.0;
+  double effort = 1.0;
+  double recovery = 1.0;
+  double capacity = 0.0;   // stamina still recoverable this half
+  int catch_ban = 0;       // cycles until the goalie may try to catch again
+  int goalie_moves = 0;    // moves made since the last catch
+  // this cycle's bookkeeping (reset at every step)
+  bool command_done = false;    // a body command (dash, turn, kick, catch, move) was accepted
+  bool turn_neck_done = false;
+  bool kick_issued = false;     // sent a kick command this cycle
+  bool kicked = false;          // sent a kick in the cycle just simulated (fullstate 'k')
+  bool dash_pending = false;    // a dash waits for the step
+  double dash_power = 0.0;      // the pending dash's power (clipped)
+  double dash_dir = 0.0;        // deg, the pending dash's direction (clipped, stepped)
+  bool collided_ball = false;   // collisions of the cycle just simulated
+  bool collided_player = false;
+  bool collided_post = false;
+  CommandCounts counts;
+};
+
+// The referee's memory between cycles.
+struct RefereeState {
+  int last_toucher = -1;        // slot of the last player to touch the ball, -1 if none
+  Side last_touch_side = Side::kNeutral;
+  int set_play_taker = -1;      // slot that took the current set play's kick, -1 if none
+  int set_play_cycles = 0;      // cycles since a set play (kick-in, corner, ...) began
+  int stoppage_cycles = 0;      // cycles spent in the current stoppage mode
+  Vec2 stuck_center;            // m, where the ball-stuck circle is centred
+  int stuck_cycles = 0;         // cycles the ball has stayed within ball_stuck_area of it
+  bool kick_off_pending_play_on = false;  // a kick-off kick was taken; play_on follows
+};
+
+// The whole state.
+struct World {
+  int time = 0;               // cycles, the server's clock (stands still in stoppages)
+  int stoppage_time = 0;      // cycles since the clock last moved
+  PlayMode play_mode = PlayMode::kBeforeKickOff;
+  Side kick_off_side = Side::kLeft;  // who takes the next set play
+  std::array<int, 2> score{};        // left, right
+  Ball ball;
+  std::array<Player, kMaxPlayers> players;
+  int ball_catcher = -1;      // slot of the goalie holding the ball, -1 if none
+  RefereeState referee;
+  Rng rng;                    // every random draw of the simulation comes from here
+
+  // The player of side's unum.
+  Player& player(Side side, int unum) { return players[SlotOf(side, unum)]; }
+  const Player& player(Side side, int unum) const { return players[SlotOf(side, unum)]; }
+};
+
+// An empty world at time 0, before kick-off, with stamina etc. as params start them and the
+// random generator seeded with seed. No players are enabled.
+World MakeWorld(const Params& params, std::uint64_t seed);
+
+// Enables side's player unum (1..11) at pos facing body (deg) with fresh stamina.
+Player& AddPlayer(const Params& params, World& world, Side side, int unum, bool goalie, Vec2 pos,
+                  double body);
+
+// A 64-bit hash of every bit of the world's state (positions, velocities, stamina, modes,
+// generator), for determinism tests.
+std::uint64_t Hash(const World& world);
+
+}  // namespace imbbop

@@ -1,0 +1,205 @@
+#include "imbbop/io/protocol.h"
+
+#include <charconv>
+#include <cmath>
+#include <cstdlib>
+
+#include <fmt/core.h>
+
+namespace imbbop::io {
+namespace {
+
+// A tiny s-expression reader: atoms and nested lists.
+struct Node {
+  std::string atom;  // empty for a list
+  std::vector<Node> list;
+  bool is_list = false;
+};
+
+class Reader {
+ public:
+  explicit Reader(std::string_view text) : s_(text) {}
+
+  bool AtEnd() {
+    SkipSpace();
+    return i_ >= s_.size();
+  }
+
+  Node Read() {
+    SkipSpace();
+    if (i_ >= s_.size()) throw ProtocolError("unexpected end of command");
+    if (s_[i_] == ')') throw ProtocolError("unbalanced ')'");
+    if (s_[i_] == '(') {
+      ++i_;
+      Node n;
+      n.is_list = true;
+      for (;;) {
+        SkipSpace();
+        if (i_ >= s_.size()) throw ProtocolError("missing ')'");
+        if (s_[i_] == ')') {
+          ++i_;
+          return n;
+        }
+        n.list.push_back(Read());
+      }
+    }
+    Node n;
+    if (s_[i_] == '"') {
+      const std::size_t end = s_.find('"', i_ + 1);
+      if (end == std::string_view::npos) throw ProtocolError("unterminated string");
+      n.atom = std::string(s_.substr(i_, end + 1 - i_));
+      i_ = end + 1;
+      return n;
+    }
+    const std::size_t start = i_;
+    while (i_ < s_.size() && s_[i_] != '(' && s_[i_] != ')' && !IsSpace(s_[i_])) ++i_;
+    n.atom = std::string(s_.substr(start, i_ - start));
+    return n;
+  }
+
+ private:
+  static bool IsSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\0'; }
+  void SkipSpace() {
+    while (i_ < s_.size() && IsSpace(s_[i_])) ++i_;
+  }
+  std::string_view s_;
+  std::size_t i_ = 0;
+};
+
+double Number(const Node& n, std::string_view what) {
+  if (n.is_list) throw ProtocolError(fmt::format("{}: expected a number, got a list", what));
+  double v = 0.0;
+  const char* b = n.atom.data();
+  const char* e = b + n.atom.size();
+  const auto [p, ec] = std::from_chars(b, e, v);
+  if (ec != std::errc() || p != e || !std::isfinite(v)) {
+    throw ProtocolError(fmt::format("{}: '{}' is not a finite number", what, n.atom));
+  }
+  return v;
+}
+
+void Arity(const Node& n, std::size_t lo, std::size_t hi, std::string_view name) {
+  const std::size_t args = n.list.size() - 1;
+  if (args < lo || args > hi) {
+    throw ProtocolError(lo == hi ? fmt::format("({}) takes {} argument(s), got {}", name, lo, args)
+                                 : fmt::format("({}) takes {} to {} arguments, got {}", name, lo,
+                                               hi, args));
+  }
+}
+
+}  // namespace
+
+std::vector<ClientCommand> ParsePlayerCommands(std::string_view text) {
+  std::vector<ClientCommand> out;
+  Reader r(text);
+  while (!r.AtEnd()) {
+    const Node n = r.Read();
+    if (!n.is_list || n.list.empty() || n.list[0].is_list) {
+      throw ProtocolError(fmt::format("malformed command '{}'", text));
+    }
+    ClientCommand c;
+    c.name = n.list[0].atom;
+    const std::string& nm = c.name;
+    auto arg = [&](std::size_t i) { return Number(n.list[i], nm); };
+    if (nm == "dash") {
+      Arity(n, 1, 2, nm);
+      c.kind = ClientCommand::Kind::kBody;
+      c.body = BodyCommand::Dash(arg(1), n.list.size() > 2 ? arg(2) : 0.0);
+    } else if (nm == "turn") {
+      Arity(n, 1, 1, nm);
+      c.kind = ClientCommand::Kind::kBody;
+      c.body = BodyCommand::Turn(arg(1));
+    } else if (nm == "kick") {
+      Arity(n, 2, 2, nm);
+      c.kind = ClientCommand::Kind::kBody;
+      c.body = BodyCommand::Kick(arg(1), arg(2));
+    } else if (nm == "catch") {
+      Arity(n, 1, 1, nm);
+      c.kind = ClientCommand::Kind::kBody;
+      c.body = BodyCommand::Catch(arg(1));
+    } else if (nm == "move") {
+      Arity(n, 2, 2, nm);
+      c.kind = ClientCommand::Kind::kBody;
+      c.body = BodyCommand::Move(arg(1), arg(2));
+    } else if (nm == "turn_neck") {
+      Arity(n, 1, 1, nm);
+      c.kind = ClientCommand::Kind::kTurnNeck;
+      c.neck_moment = arg(1);
+    } else if (nm == "say" || nm == "change_view" || nm == "done" || nm == "bye" ||
+               nm == "sense_body" || nm == "score" || nm == "ear" || nm == "synch_see" ||
+               nm == "pointto" || nm == "attentionto" || nm == "change_focus" || nm == "clang" ||
+               nm == "compression" || nm == "tackle") {
+      // no effect in this simulator (tackle: a later issue)
+      c.kind = ClientCommand::Kind::kIgnored;
+    } else {
+      throw ProtocolError(fmt::format("unknown player command '{}'", nm));
+    }
+    out.push_back(std::move(c));
+  }
+  if (out.empty()) throw ProtocolError("empty command");
+  return out;
+}
+
+TrainerCommand ParseTrainerCommand(std::string_view text) {
+  Reader r(text);
+  const Node n = r.Read();
+  if (!r.AtEnd()) throw ProtocolError(fmt::format("trailing text after '{}'", text));
+  if (!n.is_list || n.list.empty() || n.list[0].is_list) {
+    throw ProtocolError(fmt::format("malformed trainer command '{}'", text));
+  }
+  const std::string& nm = n.list[0].atom;
+  TrainerCommand t;
+  if (nm == "change_mode") {
+    Arity(n, 1, 1, nm);
+    const auto mode = ParsePlayMode(n.list[1].atom);
+    if (!mode) throw ProtocolError(fmt::format("unknown play mode '{}'", n.list[1].atom));
+    t.kind = TrainerCommand::Kind::kChangeMode;
+    t.mode = *mode;
+    return t;
+  }
+  if (nm == "move") {
+    if (n.list.size() < 4 || !n.list[1].is_list || n.list[1].list.empty()) {
+      throw ProtocolError(fmt::format("malformed trainer move '{}'", text));
+    }
+    const Node& obj = n.list[1];
+    const std::size_t nums = n.list.size() - 2;
+    // the server takes x y, x y dir, or x y dir vx vy; other counts are illegal
+    if (nums != 2 && nums != 3 && nums != 5) {
+      throw ProtocolError(fmt::format("trainer move takes 2, 3 or 5 numbers, got {}", nums));
+    }
+    t.pos = {Number(n.list[2], "move x"), Number(n.list[3], "move y")};
+    if (nums >= 3) {
+      t.has_body = true;
+      t.body = Number(n.list[4], "move direction");
+    }
+    if (nums == 5) {
+      t.has_vel = true;
+      t.vel = {Number(n.list[5], "move vx"), Number(n.list[6], "move vy")};
+    }
+    if (obj.list[0].atom == "ball" && obj.list.size() == 1) {
+      t.kind = TrainerCommand::Kind::kMoveBall;
+      t.has_body = false;
+      return t;
+    }
+    if (obj.list[0].atom == "player" && obj.list.size() == 3) {
+      t.kind = TrainerCommand::Kind::kMovePlayer;
+      t.team = obj.list[1].atom;
+      if (t.team.size() >= 2 && t.team.front() == '"') t.team = t.team.substr(1, t.team.size() - 2);
+      const double u = Number(obj.list[2], "player number");
+      if (u < 1 || u > 11 || u != std::floor(u)) {
+        throw ProtocolError(fmt::format("player number {} is not 1..11", obj.list[2].atom));
+      }
+      t.unum = static_cast<int>(u);
+      return t;
+    }
+    throw ProtocolError(fmt::format("trainer move of unknown object in '{}'", text));
+  }
+  if (nm == "look" || nm == "eye" || nm == "ear" || nm == "start" || nm == "recover" ||
+      nm == "check_ball" || nm == "team_names" || nm == "say" || nm == "done") {
+    t.kind = TrainerCommand::Kind::kIgnored;
+    return t;
+  }
+  throw ProtocolError(fmt::format("unknown trainer command '{}'", nm));
+}
+
+}  // namespace imbbop::io

@@ -1,0 +1,101 @@
+#include "imbbop/sim/play_mode.h"
+
+#include <array>
+
+namespace imbbop {
+namespace {
+
+constexpr std::array<std::string_view, static_cast<int>(PlayMode::kCount)> kNames = {
+    "",
+    "before_kick_off",
+    "time_over",
+    "play_on",
+    "kick_off_l",
+    "kick_off_r",
+    "kick_in_l",
+    "kick_in_r",
+    "free_kick_l",
+    "free_kick_r",
+    "corner_kick_l",
+    "corner_kick_r",
+    "goal_kick_l",
+    "goal_kick_r",
+    "goal_l",
+    "goal_r",
+    "drop_ball",
+    "offside_l",
+    "offside_r",
+    "back_pass_l",
+    "back_pass_r",
+    "free_kick_fault_l",
+    "free_kick_fault_r",
+    "catch_fault_l",
+    "catch_fault_r",
+    "indirect_free_kick_l",
+    "indirect_free_kick_r",
+};
+
+}  // namespace
+
+std::string_view SideChar(Side s) {
+  return s == Side::kLeft ? "l" : s == Side::kRight ? "r" : "n";
+}
+
+std::string_view PlayModeName(PlayMode mode) {
+  const auto i = static_cast<std::size_t>(mode);
+  return i < kNames.size() ? kNames[i] : std::string_view{};
+}
+
+std::optional<PlayMode> ParsePlayMode(std::string_view name) {
+  if (name == "goalie_catch_ball_l") return PlayMode::kFreeKickLeft;
+  if (name == "goalie_catch_ball_r") return PlayMode::kFreeKickRight;
+  for (std::size_t i = 1; i < kNames.size(); ++i) {
+    if (kNames[i] == name) return static_cast<PlayMode>(i);
+  }
+  return std::nullopt;
+}
+
+bool IsStoppage(PlayMode mode) {
+  switch (mode) {
+    case PlayMode::kAfterGoalLeft:
+    case PlayMode::kAfterGoalRight:
+    case PlayMode::kOffsideLeft:
+    case PlayMode::kOffsideRight:
+    case PlayMode::kBackPassLeft:
+    case PlayMode::kBackPassRight:
+    case PlayMode::kFreeKickFaultLeft:
+    case PlayMode::kFreeKickFaultRight:
+    case PlayMode::kCatchFaultLeft:
+    case PlayMode::kCatchFaultRight:
+      return true;
+    default:
+      return false;
+  }
+}
+
+bool KicksIgnored(PlayMode mode) {
+  return mode == PlayMode::kBeforeKickOff || mode == PlayMode::kTimeOver || IsStoppage(mode);
+}
+
+Side SetPlaySide(PlayMode mode) {
+  switch (mode) {
+    case PlayMode::kKickOffLeft:
+    case PlayMode::kKickInLeft:
+    case PlayMode::kFreeKickLeft:
+    case PlayMode::kCornerKickLeft:
+    case PlayMode::kGoalKickLeft:
+    case PlayMode::kIndirectFreeKickLeft:
+      return Side::kLeft;
+    case PlayMode::kKickOffRight:
+    case PlayMode::kKickInRight:
+    case PlayMode::kFreeKickRight:
+    case PlayMode::kCornerKickRight:
+    case PlayMode::kGoalKickRight:
+    case PlayMode::kIndirectFreeKickRight:
+      return Side::kRight;
+    default:
+      return Side::kNeutral;
+  }
+}
+
+}  // namespace imbbop

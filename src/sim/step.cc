@@ -1,0 +1,629 @@
+// The simulation cycle. Each block names the rcssserver function whose behaviour it reproduces.
+#include "imbbop/sim/step.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "imbbop/sim/params.h"
+#include "internal.h"
+
+namespace imbbop {
+
+using detail::kEps;
+
+namespace {
+
+double Clamp(double v, double lo, double hi) { return std::min(std::max(v, lo), hi); }
+
+// movement noise (MPObject::noise): polar in rcssserver >= 8, per component in 1999
+Vec2 Noise(const Params& params, Rng& rng, double rand, Vec2 vel) {
+  if (rand <= 0.0) return {};
+  const double max_rnd = rand * vel.r();
+  if (params.noise_model == NoiseModel::kPerComponent) {
+    const double nx = rng.Uniform(-max_rnd, max_rnd);
+    const double ny = rng.Uniform(-max_rnd, max_rnd);
+    return {nx, ny};
+  }
+  const double len = rng.Uniform(0.0, max_rnd);
+  const double dir = rng.Uniform(-kPi, kPi);
+  return Vec2::FromPolar(len, dir);
+}
+
+// --- goal posts (MPObject::_inc, nearestPost, intersect) ---
+
+struct Circle {
+  Vec2 c;
+  double r;
+  bool operator==(const Circle&) const = default;
+};
+
+// goal_width is a parameter, so the posts depend on params
+Circle NearestPost(const Params& params, Vec2 pos, double size) {
+  const double x = Params::kPitchLength * 0.5 - Params::kGoalPostRadius;
+  const double y = params.goal_width * 0.5 + Params::kGoalPostRadius;
+  return {{pos.x > 0 ? x : -x, pos.y > 0 ? y : -y}, Params::kGoalPostRadius + size};
+}
+
+// The first point where the move begin -> end enters circle; false for no entry, for a
+// tangent touch, or when the move starts on the circle and leaves it.
+bool Intersect(Vec2 begin, Vec2 end, const Circle& circle, Vec2& inter) {
+  if (begin == end) return false;
+  const Vec2 d = end - begin;
+  const double len = d.r();
+  if (len < (begin - circle.c).r() - circle.r) return false;  // cannot reach the circle
+  // |begin + t d - c|^2 = r^2
+  const Vec2 f = begin - circle.c;
+  const double a = d.r2();
+  const double b = 2.0 * f.dot(d);
+  const double c = f.r2() - circle.r * circle.r;
+  const double disc = b * b - 4.0 * a * c;
+  if (disc <= 0.0) return false;  // misses or touches
+  // a move that does not head toward the centre cannot enter (this also covers a move that
+  // starts on the circle after a bounce and leaves it)
+  if (b >= 0.0 && c >= -1e-12) return false;
+  const double sq = std::sqrt(disc);
+  const double t0 = (-b - sq) / (2.0 * a);
+  const double t1 = (-b + sq) / (2.0 * a);
+  const bool in0 = t0 >= 0.0 && t0 <= 1.0;
+  const bool in1 = t1 >= 0.0 && t1 <= 1.0;
+  if (!in0 && !in1) return false;
+  const double t = in0 ? t0 : t1;
+  inter = begin + d * t;
+  return true;
+}
+
+// reflects v's component along normal (the direction from the object to the post centre)
+Vec2 ReflectAlong(Vec2 v, Vec2 normal) {
+  const double th = normal.th();
+  Vec2 local = v.rotated(-th);
+  local.x = -local.x;
+  return local.rotated(th);
+}
+
+template <class Obj>
+void MoveWithPosts(const Params& params, Rng& rng, Obj& o, double size, bool& post_hit) {
+  Circle post = NearestPost(params, o.pos, size);
+  // an object already inside a post is pushed out and bounced
+  while ((o.pos - post.c).r() < post.r) {
+    Vec2 diff = o.pos - post.c;
+    if (diff == Vec2{}) {
+      diff = Vec2::FromPolar(post.r, rng.Uniform(-kPi, kPi));
+    } else {
+      diff = diff.with_length(post.r);
+    }
+    o.pos = post.c + diff;
+    while ((o.pos - post.c).r() < post.r) {
+      diff = diff.with_length(diff.r() * 1.01);
+      o.pos = post.c + diff;
+    }
+    if (o.vel.x != 0.0 || o.vel.y != 0.0) o.vel = ReflectAlong(o.vel, post.c - o.pos);
+    post = NearestPost(params, o.pos, size);
+    post_hit = true;
+  }
+  // the move is reflected off every post it enters
+  Vec2 new_pos = o.pos + o.vel;
+  Circle second_post = NearestPost(params, new_pos, size);
+  Vec2 inter;
+  for (int guard = 0; guard < 16 && o.pos != new_pos; ++guard) {
+    bool second = false;
+    if (Intersect(o.pos, new_pos, post, inter)) {
+    } else if (!(post == second_post) && Intersect(o.pos, new_pos, second_post, inter)) {
+      second = true;
+    } else {
+      break;
+    }
+    o.pos = inter;
+    const Vec2 to_center = (second ? second_post.c : post.c) - o.pos;
+    const Vec2 rem = ReflectAlong(new_pos - o.pos, to_center);
+    new_pos = o.pos + rem;
+    post = NearestPost(params, o.pos, size);
+    second_post = NearestPost(params, new_pos, size);
+    o.vel = Vec2::FromPolar(o.vel.r(), rem.th());
+    post_hit = true;
+  }
+  o.pos = new_pos;
+}
+
+// MPObject::_inc for the ball
+void IncBall(const Params& params, World& w) {
+  Ball& b = w.ball;
+  if (b.accel.x != 0.0 || b.accel.y != 0.0) {
+    const double a = b.accel.r();
+    if (a > params.ball_accel_max) b.accel *= params.ball_accel_max / a;
+    b.vel += b.accel;
+    const double v = b.vel.r();
+    if (v > params.ball_speed_max) b.vel *= params.ball_speed_max / v;
+  }
+  b.vel += Noise(params, w.rng, params.ball_rand, b.vel);
+  bool post_hit = false;
+  MoveWithPosts(params, w.rng, b, params.ball_size, post_hit);
+  b.vel *= params.ball_decay;
+  b.accel = {};
+}
+
+// MPObject::_inc for a player (Player::updateAngle commits the turn)
+void IncPlayer(const Params& params, World& w, Player& p) {
+  if (p.accel.x != 0.0 || p.accel.y != 0.0) {
+    const double a = p.accel.r();
+    if (a > params.player_accel_max) p.accel *= params.player_accel_max / a;
+    p.vel += p.accel;
+    const double v = p.vel.r();
+    if (v > params.player_speed_max) p.vel *= params.player_speed_max / v;
+  }
+  p.body = p.body_next;
+  p.neck = p.neck_next;
+  p.vel += Noise(params, w.rng, params.player_rand, p.vel);
+  MoveWithPosts(params, w.rng, p, params.player_size, p.collided_post);
+  p.vel *= params.player_decay;
+  p.accel = {};
+}
+
+// Player::turnImpl (before kick-off): angles commit, the player does not move
+void TurnOnly(Player& p) {
+  p.body = p.body_next;
+  p.neck = p.neck_next;
+  p.vel = {};
+  p.accel = {};
+}
+
+// the legs' dash (Leg::dash), turned into the player's acceleration and stamina use
+void ApplyPendingDash(const Params& params, Rng& rng, Player& p) {
+  if (!p.dash_pending) return;
+  p.dash_pending = false;
+  const double power = p.dash_power;
+  const bool back = power < 0.0;
+  double dir = p.dash_dir;
+  double dir_rate = 1.0;
+  if (params.omni_dash) {
+    // the rate of the clipped, stepped direction (the traces show a sent 200 acts as 180)
+    const double raw = std::fabs(dir);
+    dir_rate = std::fabs(dir) > 90.0
+                   ? params.back_dash_rate - (params.back_dash_rate - params.side_dash_rate) *
+                                                 (1.0 - (raw - 90.0) / 90.0)
+                   : params.side_dash_rate + (1.0 - params.side_dash_rate) * (1.0 - raw / 90.0);
+    dir_rate = Clamp(dir_rate, 0.0, 1.0);
+  } else {
+    dir = 0.0;
+  }
+  const double slowness = p.pos.y < 0.0 ? (p.side == Side::kLeft
+                                               ? params.slowness_on_top_for_left_team
+                                               : params.slowness_on_top_for_right_team)
+                                        : 1.0;
+  // two legs (v19): each costs half; when stamina cannot pay, the total is capped and split
+  // again, the right leg's share computed with the left's already-updated share in the
+  // denominator (a server quirk: the shares then sum to more than was paid)
+  const double c_leg = back ? -power : power * 0.5;
+  const double total = std::min(2.0 * c_leg, p.stamina + params.extra_stamina);
+  if (2.0 * c_leg < 1e-5) return;
+  const double c_left = total * c_leg / (c_leg + c_leg);
+  const double c_right = total * c_leg / (c_left + c_leg);
+  const Vec2 e = Vec2::FromPolarDeg(1.0, p.body);
+  const double leg_dir = NormalizeDeg(p.body + dir);
+  auto leg_accel = [&](double consumed) {
+    const double pw =
+        Clamp(back ? -consumed : 2.0 * consumed, params.min_dash_power, params.max_dash_power);
+    const double mag = std::fabs(p.effort * pw * dir_rate * params.dash_power_rate) / slowness;
+    const Vec2 a = Vec2::FromPolarDeg(mag, leg_dir);
+    return pw < 0.0 ? -a : a;
+  };
+  const Vec2 a_left = leg_accel(c_left);
+  const Vec2 a_right = leg_accel(c_right);
+  const Vec2 v_left = p.vel + a_left;
+  const Vec2 v_right = p.vel + a_right;
+  p.accel += (v_left + v_right) * 0.5 - p.vel;
+  // unequal legs turn the player (omega in rad)
+  const double omega = (v_left.dot(e) - v_right.dot(e)) / (2.0 * params.player_size);
+  if (omega != 0.0) {
+    const double noise =
+        params.player_rand > 0.0 ? rng.Uniform(-params.player_rand, params.player_rand) : 0.0;
+    p.body_next = NormalizeDeg(p.body + Rad2Deg((1.0 + noise) * omega));
+  }
+  p.stamina = std::max(0.0, p.stamina - total);
+}
+
+// Player::updateStamina and updateCapacity
+void UpdateStamina(const Params& params, Player& p) {
+  if (p.stamina <= params.recover_dec_thr * params.stamina_max) {
+    if (p.recovery > params.recover_min) p.recovery -= params.recover_dec;
+    if (p.recovery < params.recover_min) p.recovery = params.recover_min;
+  }
+  if (p.stamina <= params.effort_dec_thr * params.stamina_max) {
+    if (p.effort > params.effort_min) p.effort -= params.effort_dec;
+    if (p.effort < params.effort_min) p.effort = params.effort_min;
+  }
+  if (p.stamina >= params.effort_inc_thr * params.stamina_max) {
+    if (p.effort < params.effort_init) {
+      p.effort += params.effort_inc;
+      if (p.effort > params.effort_init) p.effort = params.effort_init;
+    }
+  }
+  double inc = std::min(p.recovery * params.stamina_inc_max, params.stamina_max - p.stamina);
+  if (params.stamina_capacity >= 0.0 && inc > p.capacity) inc = p.capacity;
+  p.stamina += inc;
+  if (p.stamina > params.stamina_max) p.stamina = params.stamina_max;
+  if (params.stamina_capacity >= 0.0) {
+    p.capacity -= inc;
+    if (p.capacity < 0.0) p.capacity = 0.0;
+  }
+  if (p.catch_ban > 0) --p.catch_ban;
+}
+
+bool InRect(Vec2 p, double length, double width) {
+  return p.x >= 0.0 && p.x <= length && p.y >= -width * 0.5 && p.y <= width * 0.5;
+}
+
+}  // namespace
+
+bool Kickable(const Params& params, const World& world, int slot) {
+  const Player& p = world.players[slot];
+  const double area = params.kickable_area();
+  return p.enabled && p.pos.dist2(world.ball.pos) <= area * area;
+}
+
+namespace detail {
+
+// Stadium::calcCollisionPos: both objects pushed apart about their midpoint
+template <class A, class B>
+void CollisionPos(Rng& rng, Vec2 apos, double asize, Vec2 bpos, double bsize, Vec2& a_out,
+                  Vec2& b_out) {
+  const Vec2 mid = (apos + bpos) / 2.0;
+  Vec2 mid2a = apos - mid;
+  Vec2 mid2b = bpos - mid;
+  const double half = (asize + bsize) / 2.0 + kEps;
+  if (apos == bpos || ((apos - mid).r() < kEps && (bpos - mid).r() < kEps)) {
+    const double a_ang = rng.Uniform(-kPi, kPi);
+    const double b_ang = NormalizeRad(a_ang + kPi);
+    mid2a = Vec2::FromPolar(half, a_ang);
+    mid2b = Vec2::FromPolar(half, b_ang);
+  } else {
+    mid2a = mid2a.with_length(half);
+    mid2b = mid2b.with_length(half);
+  }
+  a_out = mid + mid2a;
+  b_out = mid + mid2b;
+  const double dist2 = (asize + bsize) * (asize + bsize);
+  for (int count = 0; a_out.dist2(b_out) < dist2 && count < 10; ++count) {
+    mid2a = mid2a.with_length(mid2a.r() * 1.0001);
+    mid2b = mid2b.with_length(mid2b.r() * 1.0001);
+    a_out = mid + mid2a;
+    b_out = mid + mid2b;
+  }
+}
+
+void Collisions(const Params& params, World& w) {
+  // accumulated collision positions (MPObject::collide / moveToCollisionPos)
+  struct Acc {
+    Vec2 sum;
+    int count = 0;
+    bool collided = false;
+  };
+  Acc ball_acc;
+  std::array<Acc, kMaxPlayers> acc{};
+  const double bp = params.ball_size + params.player_size;
+  const double pp = 2.0 * params.player_size;
+  bool col = false;
+  int max_loop = 10;
+  do {
+    col = false;
+    ball_acc.sum = {};
+    ball_acc.count = 0;
+    for (auto& a : acc) {
+      a.sum = {};
+      a.count = 0;
+    }
+    for (int i = 0; i < kMaxPlayers; ++i) {
+      Player& p = w.players[i];
+      if (!p.enabled || i == w.ball_catcher) continue;
+      if (w.ball.pos.dist2(p.pos) >= bp * bp) continue;
+      col = true;
+      p.collided_ball = true;
+      RefereeBallTouched(params, w, i);
+      if (w.play_mode == PlayMode::kPlayOn) {
+        Vec2 bpos, ppos;
+        CollisionPos<Ball, Player>(w.rng, w.ball.pos, params.ball_size, p.pos,
+                                   params.player_size, bpos, ppos);
+        ball_acc.sum += bpos;
+        ++ball_acc.count;
+        ball_acc.collided = true;
+        acc[i].sum += ppos;
+        ++acc[i].count;
+        acc[i].collided = true;
+      } else {
+        // outside play_on the ball stays and the player is pushed off it
+        Vec2 b2p;
+        if (w.ball.pos == p.pos) {
+          b2p = Vec2::FromPolar(bp + kEps, w.rng.Uniform(-kPi, kPi));
+        } else {
+          b2p = (p.pos - w.ball.pos).with_length(bp + kEps);
+        }
+        ball_acc.sum += w.ball.pos;
+        ++ball_acc.count;
+        ball_acc.collided = true;
+        acc[i].sum += w.ball.pos + b2p;
+        ++acc[i].count;
+        acc[i].collided = true;
+      }
+    }
+    for (int i = 0; i < kMaxPlayers - 1; ++i) {
+      Player& a = w.players[i];
+      if (!a.enabled) continue;
+      for (int j = i + 1; j < kMaxPlayers; ++j) {
+        Player& b = w.players[j];
+        if (!b.enabled || a.pos.dist2(b.pos) >= pp * pp) continue;
+        col = true;
+        a.collided_player = b.collided_player = true;
+        Vec2 apos, bpos;
+        CollisionPos<Player, Player>(w.rng, a.pos, params.player_size, b.pos, params.player_size,
+                                     apos, bpos);
+        acc[i].sum += apos;
+        ++acc[i].count;
+        acc[i].collided = true;
+        acc[j].sum += bpos;
+        ++acc[j].count;
+        acc[j].collided = true;
+      }
+    }
+    if (ball_acc.count > 0) w.ball.pos = ball_acc.sum / ball_acc.count;
+    for (int i = 0; i < kMaxPlayers; ++i) {
+      if (acc[i].count > 0) w.players[i].pos = acc[i].sum / acc[i].count;
+    }
+    --max_loop;
+  } while (col && max_loop > 0);
+  // every collided object bounces back (MPObject::updateCollisionVel)
+  if (ball_acc.collided) w.ball.vel *= -0.1;
+  for (int i = 0; i < kMaxPlayers; ++i) {
+    if (acc[i].collided) w.players[i].vel *= -0.1;
+  }
+}
+
+void PlacePlayersInField(World& w) {
+  const double hx = Params::kPitchLength * 0.5 + Params::kPitchMargin;
+  const double hy = Params::kPitchWidth * 0.5 + Params::kPitchMargin;
+  for (Player& p : w.players) {
+    if (!p.enabled) continue;
+    if (p.pos.x >= -hx && p.pos.x <= hx && p.pos.y >= -hy && p.pos.y <= hy) continue;
+    // RArea::nearestEdge: to the nearer pair of edges, clamped along the other axis
+    const double dx = std::min(std::fabs(p.pos.x + hx), std::fabs(p.pos.x - hx));
+    const double dy = std::min(std::fabs(p.pos.y + hy), std::fabs(p.pos.y - hy));
+    if (dx < dy) {
+      p.pos = {std::fabs(p.pos.x + hx) < std::fabs(p.pos.x - hx) ? -hx : hx,
+               Clamp(p.pos.y, -hy, hy)};
+    } else {
+      p.pos = {Clamp(p.pos.x, -hx, hx),
+               std::fabs(p.pos.y + hy) < std::fabs(p.pos.y - hy) ? -hy : hy};
+    }
+  }
+}
+
+}  // namespace detail
+
+bool ApplyTurnNeck(const Params& params, World& w, int slot, double moment) {
+  Player& p = w.players[slot];
+  if (!p.enabled || p.turn_neck_done) return false;
+  p.neck_next = Clamp(p.neck + Clamp(moment, params.minneckmoment, params.maxneckmoment),
+                      params.minneckang, params.maxneckang);
+  ++p.counts.turn_neck;
+  p.turn_neck_done = true;
+  return true;
+}
+
+bool ApplyBody(const Params& params, World& w, int slot, const BodyCommand& cmd,
+               Events* events) {
+  Player& p = w.players[slot];
+  if (!p.enabled || p.command_done || cmd.kind == BodyCommand::Kind::kNone) return false;
+  switch (cmd.kind) {
+    case BodyCommand::Kind::kNone:
+      return false;
+    case BodyCommand::Kind::kDash: {
+      // Player::dash: the legs take the command; it acts at the step
+      p.dash_power = Clamp(cmd.a, params.min_dash_power, params.max_dash_power);
+      double dir = Clamp(cmd.b, params.min_dash_angle, params.max_dash_angle);
+      if (params.dash_angle_step >= kEps) {
+        dir = params.dash_angle_step * std::rint(dir / params.dash_angle_step);
+      }
+      p.dash_dir = dir;
+      p.dash_pending = true;
+      ++p.counts.dash;
+      p.command_done = true;
+      return true;
+    }
+    case BodyCommand::Kind::kTurn: {
+      // Player::turn
+      const double moment = Clamp(cmd.a, params.minmoment, params.maxmoment);
+      const double noise =
+          params.player_rand > 0.0 ? w.rng.Uniform(-params.player_rand, params.player_rand) : 0.0;
+      p.body_next =
+          NormalizeDeg(p.body + (1.0 + noise) * moment / (1.0 + params.inertia_moment * p.vel.r()));
+      ++p.counts.turn;
+      p.command_done = true;
+      return true;
+    }
+    case BodyCommand::Kind::kKick: {
+      // Player::kick
+      p.command_done = true;
+      p.kick_issued = true;
+      const double power = Clamp(cmd.a, params.minpower, params.maxpower);
+      const double dir = Clamp(cmd.b, params.minmoment, params.maxmoment);
+      if (KicksIgnored(w.play_mode)) return true;
+      if (!Kickable(params, w, slot)) {
+        detail::RefereeFailedKick(params, w, slot);
+        return true;
+      }
+      const Vec2 rpos = w.ball.pos - p.pos;
+      const double dir_diff = std::fabs(NormalizeRad(rpos.th() - Deg2Rad(p.body)));
+      const double dist_ball = rpos.r() - params.player_size - params.ball_size;
+      const double eff = power * params.kick_power_rate *
+                         (1.0 - 0.25 * dir_diff / kPi - 0.25 * dist_ball / params.kickable_margin);
+      Vec2 accel = Vec2::FromPolar(eff, Deg2Rad(dir) + Deg2Rad(p.body));
+      if (params.kick_rand > 0.0) {
+        const double pos_rate =
+            0.5 + 0.25 * (dir_diff / kPi + dist_ball / params.kickable_margin);
+        const double speed_rate =
+            0.5 + 0.5 * (w.ball.vel.r() / (params.ball_speed_max * params.ball_decay));
+        const double max_rand =
+            params.kick_rand * (power / params.maxpower) * (pos_rate + speed_rate);
+        const double len = w.rng.Uniform(0.0, max_rand);
+        accel += Vec2::FromPolar(len, w.rng.Uniform(-kPi, kPi));
+      }
+      // Stadium::kickTaken
+      w.ball_catcher = -1;
+      w.ball.accel += accel;
+      detail::RefereeKickTaken(params, w, slot, events);
+      ++p.counts.kick;
+      return true;
+    }
+    case BodyCommand::Kind::kCatch: {
+      // Player::goalieCatch
+      p.command_done = true;
+      if (!p.goalie || p.catch_ban > 0 || w.play_mode != PlayMode::kPlayOn) return true;
+      p.catch_ban = static_cast<int>(params.catch_ban_cycle);
+      const double catch_angle =
+          Deg2Rad(p.body) + Deg2Rad(Clamp(cmd.a, params.min_catch_angle, params.max_catch_angle));
+      const Vec2 rotated = (w.ball.pos - p.pos).rotated(-catch_angle);
+      if (!InRect(rotated, params.catchable_area_l, params.catchable_area_w)) return true;
+      if (w.rng.Bernoulli(params.catch_probability)) {
+        Vec2 to_ball = w.ball.pos - p.pos;
+        const double mag = to_ball.r() - params.ball_size - params.player_size;
+        to_ball = to_ball.with_length(mag);
+        p.pos += to_ball;
+        p.body_next = to_ball.th_deg();
+        p.vel = {};
+        ++p.counts.catch_;
+        p.goalie_moves = 0;
+        detail::RefereeBallCaught(params, w, slot, events);
+      } else {
+        // the ball is punched: its velocity mirrored in the catch frame
+        Vec2 v = w.ball.vel.rotated(-catch_angle);
+        v.x = -v.x;
+        v = v.rotated(catch_angle);
+        w.ball.accel += v - w.ball.vel;
+        detail::RefereeBallTouched(params, w, slot);
+        ++p.counts.catch_;
+        p.goalie_moves = 0;
+      }
+      return true;
+    }
+    case BodyCommand::Kind::kMove: {
+      // Player::move: coordinates in the player's own frame
+      const Vec2 target{cmd.a * Sign(p.side), cmd.b * Sign(p.side)};
+      if (w.play_mode == PlayMode::kBeforeKickOff || w.play_mode == PlayMode::kAfterGoalLeft ||
+          w.play_mode == PlayMode::kAfterGoalRight) {
+        p.pos = target;
+        detail::RefereePlayerMoved(params, w, slot);
+        detail::Collisions(params, w);
+      } else if ((w.play_mode == PlayMode::kFreeKickLeft ||
+                  w.play_mode == PlayMode::kFreeKickRight) &&
+                 w.ball_catcher == slot) {
+        if (params.goalie_max_moves < 0 || p.goalie_moves < params.goalie_max_moves) {
+          p.pos = target;
+          ++p.goalie_moves;
+        }
+        // a refused move (too_many_moves) still counts as the cycle's body command
+      } else {
+        return false;
+      }
+      p.command_done = true;
+      ++p.counts.move;
+      return true;
+    }
+  }
+  return false;
+}
+
+void TrainerMoveBall(World& w, Vec2 pos, Vec2 vel) {
+  w.ball.pos = pos;
+  w.ball.vel = vel;
+  w.ball.accel = {};
+}
+
+void TrainerMovePlayer(const Params& params, World& w, int slot, Vec2 pos, const double* body,
+                       const Vec2* vel) {
+  Player& p = w.players[slot];
+  p.pos = pos;
+  if (body != nullptr) p.body = p.body_next = NormalizeDeg(*body);
+  if (vel != nullptr) p.vel = *vel;
+  detail::Collisions(params, w);
+}
+
+void TrainerChangeMode(const Params& params, World& w, PlayMode mode) {
+  detail::ChangePlayMode(params, w, mode);
+}
+
+Events Step(const Params& params, World& w) {
+  Events ev;
+  ev.mode_before = w.play_mode;
+  // the legs' dashes become accelerations; this cycle's command flags are cleared
+  for (Player& p : w.players) {
+    if (!p.enabled) continue;
+    ApplyPendingDash(params, w.rng, p);
+    p.kicked = p.kick_issued;
+    p.kick_issued = false;
+    p.command_done = false;
+    p.turn_neck_done = false;
+    p.collided_ball = p.collided_player = p.collided_post = false;
+  }
+  const PlayMode mode = w.play_mode;
+  if (mode == PlayMode::kBeforeKickOff) {
+    for (Player& p : w.players) {
+      if (p.enabled) TurnOnly(p);
+    }
+    ++w.stoppage_time;
+    detail::RefereeAnalyse(params, w, ev);
+  } else if (mode == PlayMode::kTimeOver) {
+    ++w.stoppage_time;
+  } else {
+    const bool stoppage = IsStoppage(mode);
+    if (stoppage) w.ball_catcher = -1;
+    // Stadium::incMovableObjects
+    IncBall(params, w);
+    for (Player& p : w.players) {
+      if (p.enabled) IncPlayer(params, w, p);
+    }
+    detail::Collisions(params, w);
+    if (w.ball_catcher >= 0) {
+      const Player& g = w.players[w.ball_catcher];
+      w.ball.pos = g.pos + Vec2::FromPolarDeg(params.player_size + params.ball_size, g.body);
+      w.ball.vel = {};
+      w.ball.accel = {};
+    }
+    if (stoppage) {
+      ++w.stoppage_time;
+      detail::RefereeAnalyse(params, w, ev);
+      if (w.play_mode != mode) {
+        ++w.time;
+        w.stoppage_time = 0;
+      }
+    } else {
+      ++w.time;
+      w.stoppage_time = 0;
+      detail::RefereeAnalyse(params, w, ev);
+    }
+  }
+  for (Player& p : w.players) {
+    if (p.enabled) UpdateStamina(params, p);
+  }
+  ev.mode_after = w.play_mode;
+  return ev;
+}
+
+Events Step(const Params& params, World& w, const Commands& commands) {
+  // the server reads its clients in a shuffled order
+  std::array<int, kMaxPlayers> order;
+  for (int i = 0; i < kMaxPlayers; ++i) order[i] = i;
+  for (int i = kMaxPlayers - 1; i > 0; --i) {
+    const auto j = static_cast<int>(w.rng.Below(static_cast<std::uint64_t>(i) + 1));
+    std::swap(order[i], order[j]);
+  }
+  Events pre;
+  for (const int slot : order) {
+    const PlayerCommands& c = commands[slot];
+    if (!w.players[slot].enabled) continue;
+    if (c.turn_neck) ApplyTurnNeck(params, w, slot, c.neck_moment);
+    ApplyBody(params, w, slot, c.body, &pre);
+  }
+  Events ev = Step(params, w);
+  ev.caught = ev.caught || pre.caught;
+  return ev;
+}
+
+}  // namespace imbbop

@@ -1,0 +1,100 @@
+#include "imbbop/sim/world.h"
+
+#include <bit>
+#include <cstring>
+
+#include "imbbop/sim/params.h"
+
+namespace imbbop {
+
+World MakeWorld(const Params& params, std::uint64_t seed) {
+  World w;
+  w.rng.Seed(seed);
+  for (int slot = 0; slot < kMaxPlayers; ++slot) {
+    Player& p = w.players[slot];
+    p.side = slot < kTeamSize ? Side::kLeft : Side::kRight;
+    p.unum = slot % kTeamSize + 1;
+    // rcssserver parks a disabled player off the pitch beyond the top touchline
+    p.pos = {-p.unum * 3.0 * Sign(p.side), -Params::kPitchWidth / 2.0 - 3.0};
+    p.stamina = params.stamina_max;
+    p.effort = params.effort_init;
+    p.recovery = params.recover_init;
+    p.capacity = params.stamina_capacity;
+  }
+  return w;
+}
+
+Player& AddPlayer(const Params& params, World& world, Side side, int unum, bool goalie, Vec2 pos,
+                  double body) {
+  Player& p = world.player(side, unum);
+  p = Player{};
+  p.enabled = true;
+  p.side = side;
+  p.unum = unum;
+  p.goalie = goalie;
+  p.pos = pos;
+  p.body = p.body_next = NormalizeDeg(body);
+  p.stamina = params.stamina_max;
+  p.effort = params.effort_init;
+  p.recovery = params.recover_init;
+  p.capacity = params.stamina_capacity;
+  return p;
+}
+
+namespace {
+
+// FNV-1a over the bytes of plain values
+struct Hasher {
+  std::uint64_t h = 0xcbf29ce484222325ULL;
+  void Bytes(const void* data, std::size_t n) {
+    const auto* b = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < n; ++i) {
+      h ^= b[i];
+      h *= 0x100000001b3ULL;
+    }
+  }
+  void D(double v) {
+    if (v == 0.0) v = 0.0;  // -0 and +0 hash alike
+    const auto bits = std::bit_cast<std::uint64_t>(v);
+    Bytes(&bits, sizeof bits);
+  }
+  void I(std::int64_t v) { Bytes(&v, sizeof v); }
+  void V(Vec2 v) { D(v.x); D(v.y); }
+};
+
+}  // namespace
+
+std::uint64_t Hash(const World& w) {
+  Hasher h;
+  h.I(w.time);
+  h.I(w.stoppage_time);
+  h.I(static_cast<int>(w.play_mode));
+  h.I(Sign(w.kick_off_side));
+  h.I(w.score[0]);
+  h.I(w.score[1]);
+  h.V(w.ball.pos);
+  h.V(w.ball.vel);
+  for (const Player& p : w.players) {
+    h.I(p.enabled);
+    if (!p.enabled) continue;
+    h.I(p.goalie);
+    h.V(p.pos);
+    h.V(p.vel);
+    h.D(p.body);
+    h.D(p.neck);
+    h.D(p.stamina);
+    h.D(p.effort);
+    h.D(p.recovery);
+    h.D(p.capacity);
+    h.I(p.catch_ban);
+    h.I(p.goalie_moves);
+  }
+  h.I(w.ball_catcher);
+  h.I(w.referee.last_toucher);
+  h.I(w.referee.stuck_cycles);
+  Rng copy = w.rng;
+  h.I(static_cast<std::int64_t>(copy.Next()));
+  return h.h;
+}
+
+}  // namespace imbbop

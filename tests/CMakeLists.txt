@@ -1,0 +1,22 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# one test program per tests/<layer>/<file>_test.cc, mirroring src/<layer>/<file>.cc
+file(GLOB IMBBOP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/*_test.cc)
+foreach(src ${IMBBOP_TEST_SOURCES})
+  get_filename_component(layer_dir ${src} DIRECTORY)
+  get_filename_component(layer ${layer_dir} NAME)
+  get_filename_component(name ${src} NAME_WE)
+  set(target ${layer}_${name})
+  add_executable(${target} ${src})
+  target_link_libraries(${target} PRIVATE imbbop::sim imbbop::io GTest::gtest GTest::gtest_main
+                        fmt::fmt nlohmann_json::nlohmann_json imbbop_options)
+  target_compile_definitions(${target} PRIVATE
+    IMBBOP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    IMBBOP_BINARY="$<TARGET_FILE:imbbop>")
+  gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${layer})
+endforeach()
+
+# the real-server conformance check, through the command-line program, on every trace
+file(GLOB IMBBOP_TRACES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/traces/*.jsonl)
+add_test(NAME conformance_all_traces COMMAND imbbop conformance ${IMBBOP_TRACES})
