@@ -281,8 +281,10 @@ World TraceInitialWorld(const Params& params, const Trace& trace) {
     p.recovery = pick(r.recovery, tp.recovery);
     p.capacity = pick(r.capacity, tp.capacity);
   }
-  // the referee's ball-stuck circle starts where the ball is
-  w.referee.stuck_center = w.ball.pos;
+  // the referee's memory starts as after a trainer placement: ball-stuck circle and
+  // goal-line reference where the ball is
+  w.referee.stuck_anchor = w.ball.pos;
+  w.referee.prev_ball_pos = w.ball.pos;
   return w;
 }
 

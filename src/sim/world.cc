@@ -92,6 +92,8 @@ std::uint64_t Hash(const World& w) {
   h.I(w.ball_catcher);
   h.I(w.referee.last_toucher);
   h.I(w.referee.stuck_cycles);
+  h.I(w.referee.drop_timer);
+  h.I(w.referee.after_goal_time);
   Rng copy = w.rng;
   h.I(static_cast<std::int64_t>(copy.Next()));
   return h.h;

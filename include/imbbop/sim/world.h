@@ -67,16 +67,30 @@ struct Player {
   CommandCounts counts;
 };
 
-// The referee's memory between cycles.
+// The referee's memory between cycles (rcssserver's TouchRef, FreeKickRef, CatchRef and
+// BallStuckRef state).
 struct RefereeState {
-  int last_toucher = -1;        // slot of the last player to touch the ball, -1 if none
-  Side last_touch_side = Side::kNeutral;
-  int set_play_taker = -1;      // slot that took the current set play's kick, -1 if none
-  int set_play_cycles = 0;      // cycles since a set play (kick-in, corner, ...) began
-  int stoppage_cycles = 0;      // cycles spent in the current stoppage mode
-  Vec2 stuck_center;            // m, where the ball-stuck circle is centred
-  int stuck_cycles = 0;         // cycles the ball has stayed within ball_stuck_area of it
-  bool kick_off_pending_play_on = false;  // a kick-off kick was taken; play_on follows
+  // last touch (TouchRef)
+  int last_toucher = -1;          // slot of the last player to touch the ball, -1 if none
+  int last_touch_time = -1;       // cycle of that touch
+  double last_touch_accel = 0.0;  // m/cycle^2, the touch's push (0 for a collision)
+  Vec2 prev_ball_pos;             // m, the ball at the previous analysis (goal-line crossing)
+  int after_goal_time = 0;        // cycles since the goal
+  // set plays (FreeKickRef)
+  bool kick_taken = false;        // the set play's kick was taken
+  int taker = -1;                 // slot of the set play's kicker
+  int taker_dashes = 0;           // its dash count when it kicked
+  int drop_timer = -1;            // cycles until an untaken set play becomes a drop ball
+  int fault_counter = 0;          // cycles spent in a free-kick fault
+  // catches (CatchRef)
+  int catch_counter = 0;          // cycles spent in a catch fault or back pass
+  int last_passer = -1;           // slot of the last kicker (back-pass rule)
+  int before_passer = -1;         // slot of the kicker before it
+  int last_pass_time = -1;
+  std::array<bool, 2> touched{};  // left / right touched the ball in this cycle
+  // ball stuck (BallStuckRef)
+  Vec2 stuck_anchor;              // m, centre of the circle the ball has not left
+  int stuck_cycles = 0;           // cycles it has stayed within ball_stuck_area of it
 };
 
 // The whole state.
