@@ -1,0 +1,65 @@
+#include "imbbop/io/protocol.h"
+
+#include <gtest/gtest.h>
+
+namespace imbbop::io {
+namespace {
+
+TEST(ProtocolTest, ParsesBodyCommands) {
+  auto c = ParsePlayerCommands("(dash 100 45)");
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_EQ(c[0].kind, ClientCommand::Kind::kBody);
+  EXPECT_EQ(c[0].body.kind, BodyCommand::Kind::kDash);
+  EXPECT_EQ(c[0].body.a, 100.0);
+  EXPECT_EQ(c[0].body.b, 45.0);
+  c = ParsePlayerCommands("(dash -50)");
+  EXPECT_EQ(c[0].body.b, 0.0);
+  c = ParsePlayerCommands("(kick 80 -30)");
+  EXPECT_EQ(c[0].body.kind, BodyCommand::Kind::kKick);
+  EXPECT_EQ(c[0].body.b, -30.0);
+}
+
+TEST(ProtocolTest, ParsesSeveralCommandsInOneDatagram) {
+  const auto c = ParsePlayerCommands("(turn_neck 90)(turn 45)");
+  ASSERT_EQ(c.size(), 2u);
+  EXPECT_EQ(c[0].kind, ClientCommand::Kind::kTurnNeck);
+  EXPECT_EQ(c[0].neck_moment, 90.0);
+  EXPECT_EQ(c[1].body.kind, BodyCommand::Kind::kTurn);
+}
+
+TEST(ProtocolTest, RejectsMalformedAndUnknownCommands) {
+  for (const char* bad : {"(dash)", "(kick 100)", "(foo 1)", "(dash 100", "dash 100)",
+                          "((dash 100))", "(dash abc)", "(dash nan)", "(turn 1e400)", "",
+                          "(dash 100 0 0)"}) {
+    EXPECT_THROW(ParsePlayerCommands(bad), ProtocolError) << bad;
+  }
+}
+
+TEST(ProtocolTest, TrainerMoveForms) {
+  auto t = ParseTrainerCommand("(move (ball) 1 2)");
+  EXPECT_EQ(t.kind, TrainerCommand::Kind::kMoveBall);
+  EXPECT_FALSE(t.has_vel);
+  t = ParseTrainerCommand("(move (ball) 1 2 0 0.5 -0.5)");
+  EXPECT_TRUE(t.has_vel);
+  EXPECT_EQ(t.vel.y, -0.5);
+  t = ParseTrainerCommand("(move (player L 3) -10 5 20 0 0)");
+  EXPECT_EQ(t.kind, TrainerCommand::Kind::kMovePlayer);
+  EXPECT_EQ(t.team, "L");
+  EXPECT_EQ(t.unum, 3);
+  EXPECT_TRUE(t.has_body);
+  EXPECT_EQ(t.body, 20.0);
+  t = ParseTrainerCommand("(change_mode goal_kick_r)");
+  EXPECT_EQ(t.mode, PlayMode::kGoalKickRight);
+}
+
+TEST(ProtocolTest, TrainerRejectsWhatTheServerRejects) {
+  // the server refuses a ball velocity without the direction argument
+  EXPECT_THROW(ParseTrainerCommand("(move (ball) 1 2 3 4)"), ProtocolError);
+  EXPECT_THROW(ParseTrainerCommand("(move)"), ProtocolError);
+  EXPECT_THROW(ParseTrainerCommand("(move (player L 12) 0 0)"), ProtocolError);
+  EXPECT_THROW(ParseTrainerCommand("(change_mode nosuch)"), ProtocolError);
+  EXPECT_THROW(ParseTrainerCommand("(warp 1 2)"), ProtocolError);
+}
+
+}  // namespace
+}  // namespace imbbop::io
