@@ -35,7 +35,7 @@ test-sanitize: setup
 	ctest --test-dir $(BUILD_ASAN) -j $(JOBS) --output-on-failure
 
 bench: build
-	./$(BUILD)/imbbop_bench
+	./$(BUILD)/bench/imbbop_bench
 
 format:
 	find include src tools tests bench -name '*.h' -o -name '*.cc' | xargs clang-format -i

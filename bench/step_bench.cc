@@ -7,8 +7,9 @@
 namespace imbbop {
 namespace {
 
-// a world in play_on with n players spread over the pitch, all dashing or turning toward the
-// ball each cycle, and the ball kicked whenever someone can
+// a world in play_on with n players spread over the pitch, each running (turn, then dash) to
+// its own target that moves every 25 cycles, the one nearest to its home chasing the ball, and
+// the ball kicked whenever someone can
 void BM_Step(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const Params params = Params::Rcss19();
@@ -22,15 +23,26 @@ void BM_Step(benchmark::State& state) {
   }
   TrainerMoveBall(w, {0.0, 0.0}, {1.0, 0.5});
   Commands cmds{};
+  std::array<Vec2, kMaxPlayers> home{}, target{};
+  for (int s = 0; s < kMaxPlayers; ++s) home[s] = target[s] = w.players[s].pos;
   std::int64_t cycle = 0;
+  Rng targets(7);
   for (auto _ : state) {
+    if (cycle % 25 == 0) {
+      for (int s = 0; s < kMaxPlayers; ++s) {
+        target[s] = home[s] + Vec2{targets.Uniform(-8.0, 8.0), targets.Uniform(-8.0, 8.0)};
+      }
+      target[0] = w.ball.pos;
+    }
     for (int s = 0; s < kMaxPlayers; ++s) {
       const Player& p = w.players[s];
       if (!p.enabled) continue;
-      const Vec2 to_ball = w.ball.pos - p.pos;
+      const Vec2 to_ball = (s == 0 ? w.ball.pos : target[s]) - p.pos;
       const double turn = NormalizeDeg(to_ball.th_deg() - p.body);
       if (Kickable(params, w, s)) {
         cmds[s].body = BodyCommand::Kick(60.0, NormalizeDeg(180.0 - p.body));
+      } else if (to_ball.r2() < 1.0) {
+        cmds[s].body = BodyCommand::Turn(0.0);
       } else if (std::fabs(turn) > 20.0) {
         cmds[s].body = BodyCommand::Turn(turn);
       } else {

@@ -82,6 +82,15 @@ Vec2 ReflectAlong(Vec2 v, Vec2 normal) {
 
 template <class Obj>
 void MoveWithPosts(const Params& params, Rng& rng, Obj& o, double size, bool& post_hit) {
+  // far from every post (the whole move stays clear of their circles): just move
+  const double reach = Params::kGoalPostRadius + size + 1e-6;
+  const double post_x = Params::kPitchLength * 0.5 - Params::kGoalPostRadius;
+  const double post_y = params.goal_width * 0.5 + Params::kGoalPostRadius;
+  if (std::fabs(o.pos.x) + std::fabs(o.vel.x) < post_x - reach ||
+      std::fabs(std::fabs(o.pos.y) - post_y) > std::fabs(o.vel.y) + reach) {
+    o.pos += o.vel;
+    return;
+  }
   Circle post = NearestPost(params, o.pos, size);
   // an object already inside a post is pushed out and bounced
   while ((o.pos - post.c).r() < post.r) {
@@ -197,14 +206,14 @@ void ApplyPendingDash(const Params& params, Rng& rng, Player& p) {
   if (2.0 * c_leg < 1e-5) return;
   const double c_left = total * c_leg / (c_leg + c_leg);
   const double c_right = total * c_leg / (c_left + c_leg);
+  // unit vectors of the body and of the dash (one sincos for a forward dash)
   const Vec2 e = Vec2::FromPolarDeg(1.0, p.body);
-  const double leg_dir = NormalizeDeg(p.body + dir);
+  const Vec2 u = dir == 0.0 ? e : Vec2::FromPolarDeg(1.0, NormalizeDeg(p.body + dir));
   auto leg_accel = [&](double consumed) {
     const double pw =
         Clamp(back ? -consumed : 2.0 * consumed, params.min_dash_power, params.max_dash_power);
     const double mag = std::fabs(p.effort * pw * dir_rate * params.dash_power_rate) / slowness;
-    const Vec2 a = Vec2::FromPolarDeg(mag, leg_dir);
-    return pw < 0.0 ? -a : a;
+    return pw < 0.0 ? u * -mag : u * mag;
   };
   const Vec2 a_left = leg_accel(c_left);
   const Vec2 a_right = leg_accel(c_right);
@@ -301,19 +310,26 @@ void Collisions(const Params& params, World& w) {
   std::array<Acc, kMaxPlayers> acc{};
   const double bp = params.ball_size + params.player_size;
   const double pp = 2.0 * params.player_size;
+  // the enabled slots, in slot order (the pair loop below then costs nothing for empty slots)
+  std::array<int, kMaxPlayers> on;
+  int n_on = 0;
+  for (int i = 0; i < kMaxPlayers; ++i) {
+    if (w.players[i].enabled) on[n_on++] = i;
+  }
   bool col = false;
   int max_loop = 10;
   do {
     col = false;
     ball_acc.sum = {};
     ball_acc.count = 0;
-    for (auto& a : acc) {
-      a.sum = {};
-      a.count = 0;
+    for (int k = 0; k < n_on; ++k) {
+      acc[on[k]].sum = {};
+      acc[on[k]].count = 0;
     }
-    for (int i = 0; i < kMaxPlayers; ++i) {
+    for (int k = 0; k < n_on; ++k) {
+      const int i = on[k];
       Player& p = w.players[i];
-      if (!p.enabled || i == w.ball_catcher) continue;
+      if (i == w.ball_catcher) continue;
       if (w.ball.pos.dist2(p.pos) >= bp * bp) continue;
       col = true;
       p.collided_ball = true;
@@ -344,12 +360,13 @@ void Collisions(const Params& params, World& w) {
         acc[i].collided = true;
       }
     }
-    for (int i = 0; i < kMaxPlayers - 1; ++i) {
+    for (int ka = 0; ka + 1 < n_on; ++ka) {
+      const int i = on[ka];
       Player& a = w.players[i];
-      if (!a.enabled) continue;
-      for (int j = i + 1; j < kMaxPlayers; ++j) {
+      for (int kb = ka + 1; kb < n_on; ++kb) {
+        const int j = on[kb];
         Player& b = w.players[j];
-        if (!b.enabled || a.pos.dist2(b.pos) >= pp * pp) continue;
+        if (a.pos.dist2(b.pos) >= pp * pp) continue;
         col = true;
         a.collided_player = b.collided_player = true;
         Vec2 apos, bpos;
@@ -363,16 +380,18 @@ void Collisions(const Params& params, World& w) {
         acc[j].collided = true;
       }
     }
+    if (!col) break;
     if (ball_acc.count > 0) w.ball.pos = ball_acc.sum / ball_acc.count;
-    for (int i = 0; i < kMaxPlayers; ++i) {
+    for (int k = 0; k < n_on; ++k) {
+      const int i = on[k];
       if (acc[i].count > 0) w.players[i].pos = acc[i].sum / acc[i].count;
     }
     --max_loop;
-  } while (col && max_loop > 0);
+  } while (max_loop > 0);
   // every collided object bounces back (MPObject::updateCollisionVel)
   if (ball_acc.collided) w.ball.vel *= -0.1;
-  for (int i = 0; i < kMaxPlayers; ++i) {
-    if (acc[i].collided) w.players[i].vel *= -0.1;
+  for (int k = 0; k < n_on; ++k) {
+    if (acc[on[k]].collided) w.players[on[k]].vel *= -0.1;
   }
 }
 
@@ -609,15 +628,18 @@ Events Step(const Params& params, World& w) {
 Events Step(const Params& params, World& w, const Commands& commands) {
   // the server reads its clients in a shuffled order
   std::array<int, kMaxPlayers> order;
-  for (int i = 0; i < kMaxPlayers; ++i) order[i] = i;
-  for (int i = kMaxPlayers - 1; i > 0; --i) {
+  int n = 0;
+  for (int i = 0; i < kMaxPlayers; ++i) {
+    if (w.players[i].enabled) order[n++] = i;
+  }
+  for (int i = n - 1; i > 0; --i) {
     const auto j = static_cast<int>(w.rng.Below(static_cast<std::uint64_t>(i) + 1));
     std::swap(order[i], order[j]);
   }
   Events pre;
-  for (const int slot : order) {
+  for (int k = 0; k < n; ++k) {
+    const int slot = order[k];
     const PlayerCommands& c = commands[slot];
-    if (!w.players[slot].enabled) continue;
     if (c.turn_neck) ApplyTurnNeck(params, w, slot, c.neck_moment);
     ApplyBody(params, w, slot, c.body, &pre);
   }
