@@ -20,3 +20,10 @@ endforeach()
 # the real-server conformance check, through the command-line program, on every trace
 file(GLOB IMBBOP_TRACES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/traces/*.jsonl)
 add_test(NAME conformance_all_traces COMMAND imbbop conformance ${IMBBOP_TRACES})
+
+# another project can find_package(imbbop) an installed copy and use it (not with sanitizers:
+# the consumer is built without them)
+if(NOT IMBBOP_SANITIZE)
+  add_test(NAME install_and_find_package
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR})
+endif()

@@ -24,9 +24,11 @@ Vec2 Noise(const Params& params, Rng& rng, double rand, Vec2 vel) {
     const double ny = rng.Uniform(-max_rnd, max_rnd);
     return {nx, ny};
   }
+  // polar(U(0, max_rnd), U(-pi, pi)), the direction drawn without trigonometry
   const double len = rng.Uniform(0.0, max_rnd);
-  const double dir = rng.Uniform(-kPi, kPi);
-  return Vec2::FromPolar(len, dir);
+  Vec2 dir;
+  rng.UnitVector(dir.x, dir.y);
+  return dir * len;
 }
 
 // --- goal posts (MPObject::_inc, nearestPost, intersect) ---
@@ -482,7 +484,9 @@ bool ApplyBody(const Params& params, World& w, int slot, const BodyCommand& cmd,
         const double max_rand =
             params.kick_rand * (power / params.maxpower) * (pos_rate + speed_rate);
         const double len = w.rng.Uniform(0.0, max_rand);
-        accel += Vec2::FromPolar(len, w.rng.Uniform(-kPi, kPi));
+        Vec2 noise_dir;
+        w.rng.UnitVector(noise_dir.x, noise_dir.y);
+        accel += noise_dir * len;
       }
       // Stadium::kickTaken
       w.ball_catcher = -1;

@@ -28,8 +28,11 @@ constexpr int kCycles = 10000;
 // order, Hash itself, or the policy below): check that the change is intended, then regenerate
 // it by running
 //   ./build/tests/sim_determinism_test --gtest_filter='*SameSeedGivesGoldenHash*'
-// and pasting the hash the failure message prints.
-constexpr std::uint64_t kGoldenHash = 0xbf983561ce3e901eULL;
+// and pasting the hash the failure message prints. The value was computed on x86-64 with
+// glibc 2.36's libm (sin/cos/atan2 come from libm, whose last bits may differ on another libm
+// or CPU variant: a mismatch on a new platform alone is a portability finding, not a bug in
+// the change under review).
+constexpr std::uint64_t kGoldenHash = 0x3022cc075bed18e9ULL;
 
 // Both teams of 11, left goalie at its goal, field players spread over their halves.
 void AddTeams(const Params& params, World& w) {
@@ -137,7 +140,8 @@ TEST(DeterminismTest, DifferentSeedsGiveDifferentGames) {
   for (const std::uint64_t seed : seeds) {
     const World w = RunGame(params, seed, kShort);
     hashes.insert(Hash(w));
-    balls.push_back(w.ball.pos);
+    // a player's position (the ball may just have been put back at the centre)
+    balls.push_back(w.players[SlotOf(Side::kLeft, 7)].pos);
   }
   EXPECT_EQ(hashes.size(), std::size(seeds));
   // not only the generator's state differs: the noise drove the games apart

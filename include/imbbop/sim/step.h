@@ -53,8 +53,10 @@ struct Events {
 
 // --- commands: each acts at once on world, as rcssserver does when it receives it ---
 
-// Applies one body command from slot; returns false if it was refused (a second body command,
-// a disabled player, a catch by a field player, a move outside the modes that allow it, ...).
+// Applies one body command from slot; returns false if it was refused outright (a second body
+// command, a disabled player, a move outside the modes that allow it). A command that is taken
+// but has no effect (a kick out of reach, a catch by a field player or during a ban) returns
+// true: it uses up the cycle's body command, as in rcssserver.
 bool ApplyBody(const Params& params, World& world, int slot, const BodyCommand& cmd,
                Events* events = nullptr);
 // (turn_neck moment): returns false if a turn_neck was already sent this cycle.
