@@ -58,7 +58,9 @@ class Reader {
   }
 
  private:
-  static bool IsSpace(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\0'; }
+  static bool IsSpace(char c) {
+    return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\0';
+  }
   void SkipSpace() {
     while (i_ < s_.size() && IsSpace(s_[i_])) ++i_;
   }
@@ -81,9 +83,9 @@ double Number(const Node& n, std::string_view what) {
 void Arity(const Node& n, std::size_t lo, std::size_t hi, std::string_view name) {
   const std::size_t args = n.list.size() - 1;
   if (args < lo || args > hi) {
-    throw ProtocolError(lo == hi ? fmt::format("({}) takes {} argument(s), got {}", name, lo, args)
-                                 : fmt::format("({}) takes {} to {} arguments, got {}", name, lo,
-                                               hi, args));
+    throw ProtocolError(
+        lo == hi ? fmt::format("({}) takes {} argument(s), got {}", name, lo, args)
+                 : fmt::format("({}) takes {} to {} arguments, got {}", name, lo, hi, args));
   }
 }
 

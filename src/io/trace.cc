@@ -22,7 +22,8 @@ using nlohmann::json;
 }
 
 double Num(const json& j, const char* key, const std::string& path, int line) {
-  if (!j.contains(key) || !j[key].is_number()) Fail(path, line, fmt::format("missing number '{}'", key));
+  if (!j.contains(key) || !j[key].is_number())
+    Fail(path, line, fmt::format("missing number '{}'", key));
   return j[key].get<double>();
 }
 
@@ -136,7 +137,8 @@ Trace LoadTrace(const std::string& path) {
           tr.before_setup_ball = b.at("ball").get<std::vector<double>>();
           for (const auto& [key, pj] : b.at("players").items()) {
             const auto it = slots.find(key);
-            if (it == slots.end()) Fail(path, line, fmt::format("player '{}' is not a client", key));
+            if (it == slots.end())
+              Fail(path, line, fmt::format("player '{}' is not a client", key));
             TracePlayer tp;
             tp.slot = it->second;
             tp.pos = Pair(pj.at("pos"), path, line, "pos");
@@ -167,7 +169,8 @@ Trace LoadTrace(const std::string& path) {
         }
         for (const std::string& key : order) {
           const auto it = slots.find(key);
-          if (it == slots.end()) Fail(path, line, fmt::format("commands of unknown client '{}'", key));
+          if (it == slots.end())
+            Fail(path, line, fmt::format("commands of unknown client '{}'", key));
           if (!cmds.contains(key)) continue;
           c.commands.emplace_back(it->second, cmds[key].get<std::vector<std::string>>());
         }
@@ -227,7 +230,8 @@ void ApplyTrainer(const Params& params, World& w, const Trace& trace, const std:
 
 // the replayed value where it agrees with the printed one, else the printed one
 double Pick(double replayed, double printed, bool angle = false) {
-  const double err = angle ? std::fabs(NormalizeDeg(replayed - printed)) : std::fabs(replayed - printed);
+  const double err =
+      angle ? std::fabs(NormalizeDeg(replayed - printed)) : std::fabs(replayed - printed);
   return err <= PrintTolerance(printed) ? replayed : printed;
 }
 
@@ -304,7 +308,8 @@ void Track(WorstError& w, double ours, double printed, int step, const std::stri
   const double allowed = PrintTolerance(printed);
   const double ratio = err / allowed;
   if (log != nullptr && ratio > 1.0) {
-    log->push_back(fmt::format("step {}: {} ours {:.9g} server {:.6g}", step, where, ours, printed));
+    log->push_back(
+        fmt::format("step {}: {} ours {:.9g} server {:.6g}", step, where, ours, printed));
   }
   if (ratio > w.ratio) w = {err, allowed, ratio, step, where};
 }

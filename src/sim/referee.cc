@@ -13,11 +13,13 @@ namespace {
 
 constexpr double kHalfLength = Params::kPitchLength * 0.5;  // 52.5
 constexpr double kHalfWidth = Params::kPitchWidth * 0.5;    // 34
-constexpr int kAfterGoalWait = 50;     // cycles of goal_l/r before the kick-off
-constexpr int kAfterFaultWait = 30;    // cycles of a fault's stoppage before the free kick
-constexpr int kClearPlayerTime = 25;   // from this cycle of a stoppage, players are cleared
+constexpr int kAfterGoalWait = 50;    // cycles of goal_l/r before the kick-off
+constexpr int kAfterFaultWait = 30;   // cycles of a fault's stoppage before the free kick
+constexpr int kClearPlayerTime = 25;  // from this cycle of a stoppage, players are cleared
 
-int TeamIndex(Side s) { return s == Side::kLeft ? 0 : 1; }
+int TeamIndex(Side s) {
+  return s == Side::kLeft ? 0 : 1;
+}
 
 PlayMode ForSide(Side s, PlayMode left, PlayMode right) {
   return s == Side::kLeft ? left : right;
@@ -41,11 +43,15 @@ bool IsFreeKickLike(PlayMode m) {
   }
 }
 
-bool IsGoalKick(PlayMode m) { return m == PlayMode::kGoalKickLeft || m == PlayMode::kGoalKickRight; }
+bool IsGoalKick(PlayMode m) {
+  return m == PlayMode::kGoalKickLeft || m == PlayMode::kGoalKickRight;
+}
 bool IsAfterGoal(PlayMode m) {
   return m == PlayMode::kAfterGoalLeft || m == PlayMode::kAfterGoalRight;
 }
-bool IsKickOff(PlayMode m) { return m == PlayMode::kKickOffLeft || m == PlayMode::kKickOffRight; }
+bool IsKickOff(PlayMode m) {
+  return m == PlayMode::kKickOffLeft || m == PlayMode::kKickOffRight;
+}
 
 Vec2 TruncateToPitch(Vec2 p) {
   return {std::clamp(p.x, -kHalfLength, kHalfLength), std::clamp(p.y, -kHalfWidth, kHalfWidth)};
@@ -71,8 +77,8 @@ bool InPenaltyArea(const Params& params, Side side, Vec2 p) {
   const double line = kHalfLength - Params::kPenaltyAreaLength;
   const double half_w = Params::kPenaltyAreaWidth * 0.5 + params.ball_size;
   auto in = [&](double sign) {
-    return sign * p.x >= line - params.ball_size &&
-           sign * p.x <= kHalfLength + params.ball_size && std::fabs(p.y) <= half_w;
+    return sign * p.x >= line - params.ball_size && sign * p.x <= kHalfLength + params.ball_size &&
+           std::fabs(p.y) <= half_w;
   };
   if (side == Side::kLeft) return in(-1.0);
   if (side == Side::kRight) return in(+1.0);
@@ -182,8 +188,7 @@ void DropBall(const Params& params, World& w, Vec2 pos) {
 void AwardFreeKick(const Params& params, World& w, Side side, Vec2 pos) {
   pos = MoveOutOfPenalty(Opponent(side), TruncateToPitch(pos));
   w.ball_catcher = -1;
-  PlaceBall(params, w, ForSide(side, PlayMode::kFreeKickLeft, PlayMode::kFreeKickRight), side,
-            pos);
+  PlaceBall(params, w, ForSide(side, PlayMode::kFreeKickLeft, PlayMode::kFreeKickRight), side, pos);
 }
 
 void CallCatchFault(const Params& params, World& w, Side side, Vec2 pos) {
@@ -211,14 +216,14 @@ void CallBackPass(const Params& params, World& w, Side side) {
 void CallFreeKickFault(const Params& params, World& w, Side side) {
   const Vec2 pos = MoveOutOfPenalty(side, TruncateToPitch(w.ball.pos));
   w.ball_catcher = -1;
-  PlaceBall(params, w,
-            ForSide(side, PlayMode::kFreeKickFaultLeft, PlayMode::kFreeKickFaultRight),
+  PlaceBall(params, w, ForSide(side, PlayMode::kFreeKickFaultLeft, PlayMode::kFreeKickFaultRight),
             Opponent(side), pos);
   w.referee.fault_counter = 0;
 }
 
 void AwardGoalKick(const Params& params, World& w, Side side) {
-  const double y = w.ball.pos.y > 0.0 ? Params::kGoalAreaWidth * 0.5 : -Params::kGoalAreaWidth * 0.5;
+  const double y =
+      w.ball.pos.y > 0.0 ? Params::kGoalAreaWidth * 0.5 : -Params::kGoalAreaWidth * 0.5;
   const double x = (kHalfLength - Params::kGoalAreaLength) * (side == Side::kLeft ? -1.0 : 1.0);
   w.ball_catcher = -1;
   PlaceBall(params, w, ForSide(side, PlayMode::kGoalKickLeft, PlayMode::kGoalKickRight), side,
@@ -226,12 +231,12 @@ void AwardGoalKick(const Params& params, World& w, Side side) {
 }
 
 void AwardCornerKick(const Params& params, World& w, Side side) {
-  const double y = w.ball.pos.y > 0.0 ? kHalfWidth - params.ckick_margin
-                                      : -(kHalfWidth - params.ckick_margin);
+  const double y =
+      w.ball.pos.y > 0.0 ? kHalfWidth - params.ckick_margin : -(kHalfWidth - params.ckick_margin);
   const double x = (kHalfLength - params.ckick_margin) * (side == Side::kLeft ? 1.0 : -1.0);
   w.ball_catcher = -1;
-  PlaceBall(params, w, ForSide(side, PlayMode::kCornerKickLeft, PlayMode::kCornerKickRight),
-            side, {x, y});
+  PlaceBall(params, w, ForSide(side, PlayMode::kCornerKickLeft, PlayMode::kCornerKickRight), side,
+            {x, y});
 }
 
 void AwardKickIn(const Params& params, World& w, Side side) {
@@ -258,16 +263,15 @@ bool CheckGoal(const Params& params, World& w, Events& ev) {
   if (IsAfterGoal(w.play_mode) || w.play_mode == PlayMode::kTimeOver) return false;
   if (std::fabs(w.ball.pos.x) <= kHalfLength + params.ball_size) return false;
   for (const Side conceding : {Side::kLeft, Side::kRight}) {
-    const bool catcher_ok =
-        w.ball_catcher < 0 || w.players[w.ball_catcher].side == conceding;
+    const bool catcher_ok = w.ball_catcher < 0 || w.players[w.ball_catcher].side == conceding;
     if (!catcher_ok || !CrossGoalLine(params, conceding, w.referee.prev_ball_pos, w.ball.pos)) {
       continue;
     }
     const Side scorer = Opponent(conceding);
     // Stadium::score: a team with no player in the game gets no point (the goal still stands)
-    const bool scorer_present = std::any_of(w.players.begin(), w.players.end(), [&](const Player& p) {
-      return p.enabled && p.side == scorer;
-    });
+    const bool scorer_present =
+        std::any_of(w.players.begin(), w.players.end(),
+                    [&](const Player& p) { return p.enabled && p.side == scorer; });
     if (scorer_present) ++w.score[TeamIndex(scorer)];
     ev.goal = scorer;
     w.referee.after_goal_time = 0;
@@ -427,12 +431,10 @@ void RefereeBallCaught(const Params& params, World& w, int slot, Events* events)
     CallCatchFault(params, w, g.side, w.ball.pos);
     return;
   }
-  if (params.back_passes != 0.0 && r.last_passer >= 0 &&
-      w.players[r.last_passer].side == g.side) {
-    const bool before_opponent =
-        r.before_passer < 0 || w.players[r.before_passer].side != g.side;
-    const bool own_after_opponent = r.last_passer == slot && r.before_passer >= 0 &&
-                                    w.players[r.before_passer].side != g.side;
+  if (params.back_passes != 0.0 && r.last_passer >= 0 && w.players[r.last_passer].side == g.side) {
+    const bool before_opponent = r.before_passer < 0 || w.players[r.before_passer].side != g.side;
+    const bool own_after_opponent =
+        r.last_passer == slot && r.before_passer >= 0 && w.players[r.before_passer].side != g.side;
     const bool same_cycle = w.time == r.last_pass_time && before_opponent;
     if (!own_after_opponent && !same_cycle) {
       CallBackPass(params, w, g.side);
@@ -511,8 +513,8 @@ void RefereeAnalyse(const Params& params, World& w, Events& ev) {
   if (w.play_mode == PlayMode::kAfterGoalLeft || w.play_mode == PlayMode::kAfterGoalRight) {
     if (++r.after_goal_time > kAfterGoalWait) {
       const Side kicker = w.play_mode == PlayMode::kAfterGoalLeft ? Side::kRight : Side::kLeft;
-      PlaceBall(params, w, ForSide(kicker, PlayMode::kKickOffLeft, PlayMode::kKickOffRight),
-                kicker, {0.0, 0.0});
+      PlaceBall(params, w, ForSide(kicker, PlayMode::kKickOffLeft, PlayMode::kKickOffRight), kicker,
+                {0.0, 0.0});
       PlacePlayersInTheirField(params, w);
     }
   } else if (!CheckGoal(params, w, ev) && w.play_mode != PlayMode::kTimeOver) {
@@ -543,9 +545,9 @@ void RefereeAnalyse(const Params& params, World& w, Events& ev) {
   const PlayMode cm = w.play_mode;
   if (cm == PlayMode::kBackPassLeft || cm == PlayMode::kBackPassRight ||
       cm == PlayMode::kCatchFaultLeft || cm == PlayMode::kCatchFaultRight) {
-    const Side faulty =
-        (cm == PlayMode::kBackPassLeft || cm == PlayMode::kCatchFaultLeft) ? Side::kLeft
-                                                                           : Side::kRight;
+    const Side faulty = (cm == PlayMode::kBackPassLeft || cm == PlayMode::kCatchFaultLeft)
+                            ? Side::kLeft
+                            : Side::kRight;
     ++r.catch_counter;
     if (r.catch_counter > kClearPlayerTime) ClearPlayersFromBall(params, w, faulty);
     if (r.catch_counter > kAfterFaultWait) {

@@ -13,7 +13,9 @@ using detail::kEps;
 
 namespace {
 
-double Clamp(double v, double lo, double hi) { return std::min(std::max(v, lo), hi); }
+double Clamp(double v, double lo, double hi) {
+  return std::min(std::max(v, lo), hi);
+}
 
 // movement noise (MPObject::noise): polar in rcssserver >= 8, per component in 1999
 Vec2 Noise(const Params& params, Rng& rng, double rand, Vec2 vel) {
@@ -196,10 +198,10 @@ void ApplyPendingDash(const Params& params, Rng& rng, Player& p) {
   } else {
     dir = 0.0;
   }
-  const double slowness = p.pos.y < 0.0 ? (p.side == Side::kLeft
-                                               ? params.slowness_on_top_for_left_team
-                                               : params.slowness_on_top_for_right_team)
-                                        : 1.0;
+  const double slowness = p.pos.y < 0.0
+                              ? (p.side == Side::kLeft ? params.slowness_on_top_for_left_team
+                                                       : params.slowness_on_top_for_right_team)
+                              : 1.0;
   // two legs (v19): each costs half; when stamina cannot pay, the total is capped and split
   // again, the right leg's share computed with the left's already-updated share in the
   // denominator (a server quirk: the shares then sum to more than was paid)
@@ -338,8 +340,8 @@ void Collisions(const Params& params, World& w) {
       RefereeBallTouched(params, w, i);
       if (w.play_mode == PlayMode::kPlayOn) {
         Vec2 bpos, ppos;
-        CollisionPos<Ball, Player>(w.rng, w.ball.pos, params.ball_size, p.pos,
-                                   params.player_size, bpos, ppos);
+        CollisionPos<Ball, Player>(w.rng, w.ball.pos, params.ball_size, p.pos, params.player_size,
+                                   bpos, ppos);
         ball_acc.sum += bpos;
         ++ball_acc.count;
         ball_acc.collided = true;
@@ -428,8 +430,7 @@ bool ApplyTurnNeck(const Params& params, World& w, int slot, double moment) {
   return true;
 }
 
-bool ApplyBody(const Params& params, World& w, int slot, const BodyCommand& cmd,
-               Events* events) {
+bool ApplyBody(const Params& params, World& w, int slot, const BodyCommand& cmd, Events* events) {
   Player& p = w.players[slot];
   if (!p.enabled || p.command_done || cmd.kind == BodyCommand::Kind::kNone) return false;
   switch (cmd.kind) {
@@ -477,8 +478,7 @@ bool ApplyBody(const Params& params, World& w, int slot, const BodyCommand& cmd,
                          (1.0 - 0.25 * dir_diff / kPi - 0.25 * dist_ball / params.kickable_margin);
       Vec2 accel = Vec2::FromPolar(eff, Deg2Rad(dir) + Deg2Rad(p.body));
       if (params.kick_rand > 0.0) {
-        const double pos_rate =
-            0.5 + 0.25 * (dir_diff / kPi + dist_ball / params.kickable_margin);
+        const double pos_rate = 0.5 + 0.25 * (dir_diff / kPi + dist_ball / params.kickable_margin);
         const double speed_rate =
             0.5 + 0.5 * (w.ball.vel.r() / (params.ball_speed_max * params.ball_decay));
         const double max_rand =

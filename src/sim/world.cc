@@ -59,7 +59,10 @@ struct Hasher {
     Bytes(&bits, sizeof bits);
   }
   void I(std::int64_t v) { Bytes(&v, sizeof v); }
-  void V(Vec2 v) { D(v.x); D(v.y); }
+  void V(Vec2 v) {
+    D(v.x);
+    D(v.y);
+  }
 };
 
 }  // namespace

@@ -28,9 +28,9 @@ TEST(ProtocolTest, ParsesSeveralCommandsInOneDatagram) {
 }
 
 TEST(ProtocolTest, RejectsMalformedAndUnknownCommands) {
-  for (const char* bad : {"(dash)", "(kick 100)", "(foo 1)", "(dash 100", "dash 100)",
-                          "((dash 100))", "(dash abc)", "(dash nan)", "(turn 1e400)", "",
-                          "(dash 100 0 0)"}) {
+  for (const char* bad :
+       {"(dash)", "(kick 100)", "(foo 1)", "(dash 100", "dash 100)", "((dash 100))", "(dash abc)",
+        "(dash nan)", "(turn 1e400)", "", "(dash 100 0 0)"}) {
     EXPECT_THROW(ParsePlayerCommands(bad), ProtocolError) << bad;
   }
 }

@@ -54,8 +54,8 @@ void AddConformance(CLI::App& app) {
       if (!ok) ++failed;
       if (ok && *quiet) continue;
       fmt::print("{} {} ({} steps)\n", ok ? "PASS" : "FAIL", r.scenario, r.steps);
-      fmt::print("  pos {}\n  vel {}\n  angle {}\n  stamina {}\n", Describe(r.pos),
-                 Describe(r.vel), Describe(r.angle), Describe(r.stamina));
+      fmt::print("  pos {}\n  vel {}\n  angle {}\n  stamina {}\n", Describe(r.pos), Describe(r.vel),
+                 Describe(r.angle), Describe(r.stamina));
       if (r.mode_mismatches > 0) {
         fmt::print("  mode/score/time differ in {} records, first at step {}: {}\n",
                    r.mode_mismatches, r.first_mode_mismatch, r.mode_detail);

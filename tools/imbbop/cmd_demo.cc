@@ -54,9 +54,10 @@ void AddDemo(CLI::App& app) {
       }
       const Events ev = Step(params, w, cmds);
       const Player& p = w.players[slot];
-      fmt::print("{:>5} {:>9.4f} {:>9.4f} {:>8.4f} {:>8.4f} | {:>9.4f} {:>9.4f} {:>7.2f} {:>8.1f}  {}\n",
-                 w.time, w.ball.pos.x, w.ball.pos.y, w.ball.vel.x, w.ball.vel.r(), p.pos.x, p.pos.y,
-                 p.body, p.stamina, what);
+      fmt::print(
+          "{:>5} {:>9.4f} {:>9.4f} {:>8.4f} {:>8.4f} | {:>9.4f} {:>9.4f} {:>7.2f} {:>8.1f}  {}\n",
+          w.time, w.ball.pos.x, w.ball.pos.y, w.ball.vel.x, w.ball.vel.r(), p.pos.x, p.pos.y,
+          p.body, p.stamina, what);
       if (ev.goal != Side::kNeutral) {
         fmt::print("goal for the {} team\n", ev.goal == Side::kLeft ? "left" : "right");
         break;

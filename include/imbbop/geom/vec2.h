@@ -10,9 +10,13 @@ namespace imbbop {
 inline constexpr double kPi = std::numbers::pi;
 
 // Degrees to radians.
-constexpr double Deg2Rad(double deg) { return deg * kPi / 180.0; }
+constexpr double Deg2Rad(double deg) {
+  return deg * kPi / 180.0;
+}
 // Radians to degrees.
-constexpr double Rad2Deg(double rad) { return rad * 180.0 / kPi; }
+constexpr double Rad2Deg(double rad) {
+  return rad * 180.0 / kPi;
+}
 // An angle in radians mapped to (-pi, pi].
 double NormalizeRad(double rad);
 // An angle in degrees mapped to (-180, 180].
@@ -59,13 +63,31 @@ struct Vec2 {
   Vec2 operator-() const { return {-x, -y}; }
   Vec2 operator*(double s) const { return {x * s, y * s}; }
   Vec2 operator/(double s) const { return {x / s, y / s}; }
-  Vec2& operator+=(Vec2 o) { x += o.x; y += o.y; return *this; }
-  Vec2& operator-=(Vec2 o) { x -= o.x; y -= o.y; return *this; }
-  Vec2& operator*=(double s) { x *= s; y *= s; return *this; }
-  Vec2& operator/=(double s) { x /= s; y /= s; return *this; }
+  Vec2& operator+=(Vec2 o) {
+    x += o.x;
+    y += o.y;
+    return *this;
+  }
+  Vec2& operator-=(Vec2 o) {
+    x -= o.x;
+    y -= o.y;
+    return *this;
+  }
+  Vec2& operator*=(double s) {
+    x *= s;
+    y *= s;
+    return *this;
+  }
+  Vec2& operator/=(double s) {
+    x /= s;
+    y /= s;
+    return *this;
+  }
   bool operator==(const Vec2&) const = default;
 };
 
-inline Vec2 operator*(double s, Vec2 v) { return v * s; }
+inline Vec2 operator*(double s, Vec2 v) {
+  return v * s;
+}
 
 }  // namespace imbbop

@@ -20,9 +20,9 @@ class ProtocolError : public std::runtime_error {
 struct ClientCommand {
   enum class Kind { kBody, kTurnNeck, kIgnored };
   Kind kind = Kind::kIgnored;
-  BodyCommand body;         // for kBody
-  double neck_moment = 0;   // deg, for kTurnNeck
-  std::string name;         // the command's name as sent ("dash", "say", ...)
+  BodyCommand body;        // for kBody
+  double neck_moment = 0;  // deg, for kTurnNeck
+  std::string name;        // the command's name as sent ("dash", "say", ...)
 };
 
 // The commands of one datagram from a player, in order (a datagram may hold several, e.g.
@@ -34,12 +34,12 @@ std::vector<ClientCommand> ParsePlayerCommands(std::string_view text);
 struct TrainerCommand {
   enum class Kind { kMoveBall, kMovePlayer, kChangeMode, kIgnored };
   Kind kind = Kind::kIgnored;
-  std::string team;          // kMovePlayer: the team name
-  int unum = 0;              // kMovePlayer
-  Vec2 pos;                  // m, global
-  bool has_body = false;     // kMovePlayer: body given (deg)
+  std::string team;       // kMovePlayer: the team name
+  int unum = 0;           // kMovePlayer
+  Vec2 pos;               // m, global
+  bool has_body = false;  // kMovePlayer: body given (deg)
   double body = 0.0;
-  bool has_vel = false;      // velocity given (m/cycle)
+  bool has_vel = false;  // velocity given (m/cycle)
   Vec2 vel;
   PlayMode mode = PlayMode::kNull;  // kChangeMode
 };

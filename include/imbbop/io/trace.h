@@ -26,13 +26,13 @@ struct TraceClient {
   Side side = Side::kNeutral;
   int unum = 0;
   bool goalie = false;
-  int slot = 0;      // SlotOf(side, unum)
+  int slot = 0;  // SlotOf(side, unum)
 };
 
 // One player's state as the server printed it.
 struct TracePlayer {
   int slot = 0;
-  Vec2 pos, vel;     // m, m/cycle
+  Vec2 pos, vel;                  // m, m/cycle
   double body = 0.0, neck = 0.0;  // deg (neck relative to the body)
   double stamina = 0.0, effort = 0.0, recovery = 0.0, capacity = 0.0;
   bool goalie = false;
@@ -41,8 +41,8 @@ struct TracePlayer {
 
 // A fullstate: the whole observable world at one moment.
 struct TraceState {
-  int t = 0;                     // the server's time label
-  std::string pmode_name;        // as printed (goalie_catch_ball_r, ...)
+  int t = 0;               // the server's time label
+  std::string pmode_name;  // as printed (goalie_catch_ball_r, ...)
   PlayMode pmode = PlayMode::kNull;
   std::array<int, 2> score{};
   Vec2 ball_pos, ball_vel;
@@ -51,10 +51,10 @@ struct TraceState {
 
 // One recorded cycle: trainer commands, then player commands, then the resulting state.
 struct TraceCycle {
-  int line = 0;                  // line in the file
+  int line = 0;  // line in the file
   int step = 0;
   int t = 0, t_next = 0;
-  std::vector<std::string> trainer;  // trainer commands, in order
+  std::vector<std::string> trainer;                                // trainer commands, in order
   std::vector<std::pair<int, std::vector<std::string>>> commands;  // slot, datagrams, in order
   TraceState expected;
   std::vector<std::string> referee;
@@ -69,9 +69,9 @@ struct Trace {
   TraceState initial;
   std::vector<TraceCycle> cycles;
   // the untraced setup cycle that produced initial (FORMAT.md section 2), when recorded
-  std::vector<std::string> setup;             // trainer commands
-  std::string before_setup_pmode;             // mode before them
-  std::vector<double> before_setup_ball;      // x, y, vx, vy before them
+  std::vector<std::string> setup;                 // trainer commands
+  std::string before_setup_pmode;                 // mode before them
+  std::vector<double> before_setup_ball;          // x, y, vx, vy before them
   std::vector<TracePlayer> before_setup_players;  // pos, vel, body before them
 };
 
@@ -90,11 +90,11 @@ World TraceInitialWorld(const Params& params, const Trace& trace);
 
 // The largest error of one quantity over a replay, and where it happened.
 struct WorstError {
-  double error = 0.0;      // absolute error (m, m/cycle, deg or stamina units)
-  double allowed = 0.0;    // the print tolerance at that point
-  double ratio = 0.0;      // error / allowed (> 1: beyond tolerance)
-  int step = 0;            // step of the record, 0 if none
-  std::string where;       // e.g. "l1 pos.x", "ball vel.y"
+  double error = 0.0;    // absolute error (m, m/cycle, deg or stamina units)
+  double allowed = 0.0;  // the print tolerance at that point
+  double ratio = 0.0;    // error / allowed (> 1: beyond tolerance)
+  int step = 0;          // step of the record, 0 if none
+  std::string where;     // e.g. "l1 pos.x", "ball vel.y"
 };
 
 // The outcome of replaying one trace.

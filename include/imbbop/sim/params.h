@@ -18,88 +18,87 @@ enum class NoiseModel {
 enum class ParamCheck { kAny, kPositive, kNonNegative, kUnitInterval, kInteger, kBool };
 
 // X(name, rcss19 default, check, unit and meaning) for every server:: parameter the simulator uses.
-#define IMBBOP_SERVER_PARAMS(X)                                                               \
-  X(ball_decay, 0.94, kUnitInterval, "ball velocity kept per cycle")                         \
-  X(ball_speed_max, 3.0, kPositive, "m/cycle, ball speed cap (applied when accelerated)")     \
-  X(ball_accel_max, 2.7, kPositive, "m/cycle^2, ball acceleration cap")                       \
-  X(ball_rand, 0.05, kNonNegative, "ball movement noise rate")                               \
-  X(ball_size, 0.085, kPositive, "m, ball radius")                                            \
-  X(ball_weight, 0.2, kPositive, "ball weight (wind)")                                        \
-  X(player_decay, 0.4, kUnitInterval, "player velocity kept per cycle")                      \
-  X(player_speed_max, 1.05, kPositive, "m/cycle, player speed cap")                           \
-  X(player_accel_max, 1.0, kPositive, "m/cycle^2, player acceleration cap")                   \
-  X(player_rand, 0.1, kNonNegative, "player movement and turn noise rate")                   \
-  X(player_size, 0.3, kPositive, "m, player radius")                                          \
-  X(player_weight, 60.0, kPositive, "player weight (wind)")                                   \
-  X(dash_power_rate, 0.006, kPositive, "m/cycle^2 per unit of dash power")                    \
-  X(maxpower, 100.0, kAny, "largest kick power")                                              \
-  X(minpower, -100.0, kAny, "smallest kick power")                                            \
-  X(max_dash_power, 100.0, kAny, "largest dash power")                                        \
-  X(min_dash_power, 0.0, kAny, "smallest dash power (negative: backward dashes allowed)")     \
-  X(max_dash_angle, 180.0, kAny, "deg, largest dash direction")                               \
-  X(min_dash_angle, -180.0, kAny, "deg, smallest dash direction")                             \
-  X(dash_angle_step, 1.0, kNonNegative, "deg, dash direction step (0: continuous)")           \
-  X(side_dash_rate, 0.4, kNonNegative, "dash rate at 90 deg")                                 \
-  X(back_dash_rate, 0.7, kNonNegative, "dash rate at 180 deg")                                \
-  X(kick_power_rate, 0.027, kPositive, "m/cycle^2 per unit of kick power")                    \
-  X(kickable_margin, 0.7, kPositive, "m, kickable distance beyond the two radii")            \
-  X(kick_rand, 0.1, kNonNegative, "kick noise rate")                                          \
-  X(maxmoment, 180.0, kAny, "deg, largest turn moment")                                       \
-  X(minmoment, -180.0, kAny, "deg, smallest turn moment")                                     \
-  X(maxneckmoment, 180.0, kAny, "deg, largest neck turn")                                     \
-  X(minneckmoment, -180.0, kAny, "deg, smallest neck turn")                                   \
-  X(maxneckang, 90.0, kAny, "deg, largest neck angle relative to the body")                   \
-  X(minneckang, -90.0, kAny, "deg, smallest neck angle relative to the body")                 \
-  X(inertia_moment, 5.0, kNonNegative, "turn inertia: moment / (1 + inertia_moment*|v|)")     \
-  X(catchable_area_l, 1.2, kPositive, "m, length of the goalie's catch rectangle")            \
-  X(catchable_area_w, 1.0, kPositive, "m, width of the goalie's catch rectangle")             \
-  X(catch_probability, 1.0, kUnitInterval, "probability that a catch in the area succeeds")  \
-  X(catch_ban_cycle, 5.0, kInteger, "cycles, catches refused after a catch attempt")          \
-  X(max_catch_angle, 90.0, kAny, "deg, largest catch direction")                             \
-  X(min_catch_angle, -90.0, kAny, "deg, smallest catch direction")                           \
-  X(goalie_max_moves, 2.0, kInteger, "moves a goalie holding the ball may make")              \
-  X(goal_width, 14.02, kPositive, "m, distance between the posts")                            \
-  X(stamina_max, 8000.0, kPositive, "largest stamina")                                        \
-  X(stamina_inc_max, 45.0, kNonNegative, "stamina recovered per cycle at recovery 1")         \
-  X(stamina_capacity, 130600.0, kAny, "stamina recoverable per half (negative: unlimited)")   \
-  X(extra_stamina, 50.0, kNonNegative, "stamina a dash may use below zero")                   \
-  X(effort_dec_thr, 0.3, kUnitInterval, "effort falls below this share of stamina_max")      \
-  X(effort_dec, 0.005, kNonNegative, "effort lost per cycle")                                 \
-  X(effort_min, 0.6, kUnitInterval, "smallest effort")                                        \
-  X(effort_inc_thr, 0.6, kUnitInterval, "effort rises above this share of stamina_max")      \
-  X(effort_inc, 0.01, kNonNegative, "effort gained per cycle")                                \
-  X(effort_init, 1.0, kUnitInterval, "effort at the start")                                   \
-  X(recover_dec_thr, 0.3, kUnitInterval, "recovery falls below this share of stamina_max")   \
-  X(recover_dec, 0.002, kNonNegative, "recovery lost per cycle")                              \
-  X(recover_min, 0.5, kUnitInterval, "smallest recovery")                                     \
-  X(recover_init, 1.0, kUnitInterval, "recovery at the start")                                \
-  X(slowness_on_top_for_left_team, 1.0, kPositive, "dash factor for the left team at y < 0")  \
-  X(slowness_on_top_for_right_team, 1.0, kPositive, "dash factor for the right team at y < 0")\
-  X(wind_force, 0.0, kNonNegative, "wind strength")                                           \
-  X(wind_dir, 0.0, kAny, "deg, wind direction")                                               \
-  X(wind_rand, 0.0, kNonNegative, "wind noise")                                               \
-  X(visible_angle, 90.0, kPositive, "deg, normal view cone width")                            \
-  X(visible_distance, 3.0, kNonNegative, "m, radius of the all-round feel")                   \
-  X(simulator_step, 100.0, kPositive, "ms per cycle")                                         \
-  X(half_time, 300.0, kInteger, "s per half (half_time*10 cycles)")                           \
-  X(drop_ball_time, 100.0, kInteger, "cycles a set play may wait, and a stuck ball may stay") \
-  X(ball_stuck_area, 3.0, kNonNegative, "m, radius the ball must leave to count as moving")   \
-  X(ckick_margin, 1.0, kNonNegative, "m, corner-kick spot inset from the corner")             \
+#define IMBBOP_SERVER_PARAMS(X)                                                                \
+  X(ball_decay, 0.94, kUnitInterval, "ball velocity kept per cycle")                           \
+  X(ball_speed_max, 3.0, kPositive, "m/cycle, ball speed cap (applied when accelerated)")      \
+  X(ball_accel_max, 2.7, kPositive, "m/cycle^2, ball acceleration cap")                        \
+  X(ball_rand, 0.05, kNonNegative, "ball movement noise rate")                                 \
+  X(ball_size, 0.085, kPositive, "m, ball radius")                                             \
+  X(ball_weight, 0.2, kPositive, "ball weight (wind)")                                         \
+  X(player_decay, 0.4, kUnitInterval, "player velocity kept per cycle")                        \
+  X(player_speed_max, 1.05, kPositive, "m/cycle, player speed cap")                            \
+  X(player_accel_max, 1.0, kPositive, "m/cycle^2, player acceleration cap")                    \
+  X(player_rand, 0.1, kNonNegative, "player movement and turn noise rate")                     \
+  X(player_size, 0.3, kPositive, "m, player radius")                                           \
+  X(player_weight, 60.0, kPositive, "player weight (wind)")                                    \
+  X(dash_power_rate, 0.006, kPositive, "m/cycle^2 per unit of dash power")                     \
+  X(maxpower, 100.0, kAny, "largest kick power")                                               \
+  X(minpower, -100.0, kAny, "smallest kick power")                                             \
+  X(max_dash_power, 100.0, kAny, "largest dash power")                                         \
+  X(min_dash_power, 0.0, kAny, "smallest dash power (negative: backward dashes allowed)")      \
+  X(max_dash_angle, 180.0, kAny, "deg, largest dash direction")                                \
+  X(min_dash_angle, -180.0, kAny, "deg, smallest dash direction")                              \
+  X(dash_angle_step, 1.0, kNonNegative, "deg, dash direction step (0: continuous)")            \
+  X(side_dash_rate, 0.4, kNonNegative, "dash rate at 90 deg")                                  \
+  X(back_dash_rate, 0.7, kNonNegative, "dash rate at 180 deg")                                 \
+  X(kick_power_rate, 0.027, kPositive, "m/cycle^2 per unit of kick power")                     \
+  X(kickable_margin, 0.7, kPositive, "m, kickable distance beyond the two radii")              \
+  X(kick_rand, 0.1, kNonNegative, "kick noise rate")                                           \
+  X(maxmoment, 180.0, kAny, "deg, largest turn moment")                                        \
+  X(minmoment, -180.0, kAny, "deg, smallest turn moment")                                      \
+  X(maxneckmoment, 180.0, kAny, "deg, largest neck turn")                                      \
+  X(minneckmoment, -180.0, kAny, "deg, smallest neck turn")                                    \
+  X(maxneckang, 90.0, kAny, "deg, largest neck angle relative to the body")                    \
+  X(minneckang, -90.0, kAny, "deg, smallest neck angle relative to the body")                  \
+  X(inertia_moment, 5.0, kNonNegative, "turn inertia: moment / (1 + inertia_moment*|v|)")      \
+  X(catchable_area_l, 1.2, kPositive, "m, length of the goalie's catch rectangle")             \
+  X(catchable_area_w, 1.0, kPositive, "m, width of the goalie's catch rectangle")              \
+  X(catch_probability, 1.0, kUnitInterval, "probability that a catch in the area succeeds")    \
+  X(catch_ban_cycle, 5.0, kInteger, "cycles, catches refused after a catch attempt")           \
+  X(max_catch_angle, 90.0, kAny, "deg, largest catch direction")                               \
+  X(min_catch_angle, -90.0, kAny, "deg, smallest catch direction")                             \
+  X(goalie_max_moves, 2.0, kInteger, "moves a goalie holding the ball may make")               \
+  X(goal_width, 14.02, kPositive, "m, distance between the posts")                             \
+  X(stamina_max, 8000.0, kPositive, "largest stamina")                                         \
+  X(stamina_inc_max, 45.0, kNonNegative, "stamina recovered per cycle at recovery 1")          \
+  X(stamina_capacity, 130600.0, kAny, "stamina recoverable per half (negative: unlimited)")    \
+  X(extra_stamina, 50.0, kNonNegative, "stamina a dash may use below zero")                    \
+  X(effort_dec_thr, 0.3, kUnitInterval, "effort falls below this share of stamina_max")        \
+  X(effort_dec, 0.005, kNonNegative, "effort lost per cycle")                                  \
+  X(effort_min, 0.6, kUnitInterval, "smallest effort")                                         \
+  X(effort_inc_thr, 0.6, kUnitInterval, "effort rises above this share of stamina_max")        \
+  X(effort_inc, 0.01, kNonNegative, "effort gained per cycle")                                 \
+  X(effort_init, 1.0, kUnitInterval, "effort at the start")                                    \
+  X(recover_dec_thr, 0.3, kUnitInterval, "recovery falls below this share of stamina_max")     \
+  X(recover_dec, 0.002, kNonNegative, "recovery lost per cycle")                               \
+  X(recover_min, 0.5, kUnitInterval, "smallest recovery")                                      \
+  X(recover_init, 1.0, kUnitInterval, "recovery at the start")                                 \
+  X(slowness_on_top_for_left_team, 1.0, kPositive, "dash factor for the left team at y < 0")   \
+  X(slowness_on_top_for_right_team, 1.0, kPositive, "dash factor for the right team at y < 0") \
+  X(wind_force, 0.0, kNonNegative, "wind strength")                                            \
+  X(wind_dir, 0.0, kAny, "deg, wind direction")                                                \
+  X(wind_rand, 0.0, kNonNegative, "wind noise")                                                \
+  X(visible_angle, 90.0, kPositive, "deg, normal view cone width")                             \
+  X(visible_distance, 3.0, kNonNegative, "m, radius of the all-round feel")                    \
+  X(simulator_step, 100.0, kPositive, "ms per cycle")                                          \
+  X(half_time, 300.0, kInteger, "s per half (half_time*10 cycles)")                            \
+  X(drop_ball_time, 100.0, kInteger, "cycles a set play may wait, and a stuck ball may stay")  \
+  X(ball_stuck_area, 3.0, kNonNegative, "m, radius the ball must leave to count as moving")    \
+  X(ckick_margin, 1.0, kNonNegative, "m, corner-kick spot inset from the corner")              \
   X(kick_off_wait, 100.0, kInteger, "cycles before a kick-off is forced (unused in trials)")   \
-  X(free_kick_faults, 1.0, kBool, "1: a set-play taker's second touch is a fault")         \
-  X(back_passes, 1.0, kBool, "1: the back-pass rule is on (not yet simulated)")            \
+  X(free_kick_faults, 1.0, kBool, "1: a set-play taker's second touch is a fault")             \
+  X(back_passes, 1.0, kBool, "1: the back-pass rule is on (not yet simulated)")                \
   X(forbid_kick_off_offside, 1.0, kBool, "1: players are kept in their half at kick-off")
-
 
 struct Params;
 
 // One parameter's description, for printing, loading and validation.
 struct ParamInfo {
-  std::string_view name;     // rcssserver's name, without the "server::" prefix
-  double Params::* member;   // where the value lives
-  double rcss19_default;     // the rcssserver 19 default
-  ParamCheck check;          // what the value must satisfy
-  std::string_view doc;      // unit and meaning
+  std::string_view name;   // rcssserver's name, without the "server::" prefix
+  double Params::*member;  // where the value lives
+  double rcss19_default;   // the rcssserver 19 default
+  ParamCheck check;        // what the value must satisfy
+  std::string_view doc;    // unit and meaning
 };
 
 // All physics and field parameters. Plain data: copy it, change it, pass it by const reference.
@@ -109,7 +108,7 @@ struct Params {
 #undef IMBBOP_DECLARE_PARAM
 
   NoiseModel noise_model = NoiseModel::kPolar;  // not a server option: how noise is drawn
-  bool omni_dash = true;   // false (1999): dashes act along the body and ignore direction
+  bool omni_dash = true;           // false (1999): dashes act along the body and ignore direction
   std::string profile = "rcss19";  // name of the profile this started from
 
   // server::/player:: keys rcssserver knows but the simulator does not use, kept as read.
@@ -147,7 +146,9 @@ struct Params {
   static constexpr double kKickOffClearDistance = 9.15;
 
   // Radius within which a player can kick the ball (m).
-  double kickable_area() const { return player_size + ball_size + kickable_margin; }
+  double kickable_area() const {
+    return player_size + ball_size + kickable_margin;
+  }
 };
 
 // Two-sided description of a value that fails a check, e.g. "must be > 0".

@@ -11,9 +11,13 @@ namespace imbbop {
 enum class Side : std::int8_t { kNeutral = 0, kLeft = 1, kRight = -1 };
 
 // The other side.
-constexpr Side Opponent(Side s) { return static_cast<Side>(-static_cast<int>(s)); }
+constexpr Side Opponent(Side s) {
+  return static_cast<Side>(-static_cast<int>(s));
+}
 // +1 for left, -1 for right, 0 for neutral.
-constexpr int Sign(Side s) { return static_cast<int>(s); }
+constexpr int Sign(Side s) {
+  return static_cast<int>(s);
+}
 // "l", "r" or "n".
 std::string_view SideChar(Side s);
 

@@ -38,30 +38,30 @@ struct CommandCounts {
 struct Player {
   bool enabled = false;  // in the game
   Side side = Side::kNeutral;
-  int unum = 0;          // 1..11
+  int unum = 0;  // 1..11
   bool goalie = false;
-  Vec2 pos;              // m
-  Vec2 vel;              // m/cycle
-  Vec2 accel;            // m/cycle^2, from this cycle's dash
-  double body = 0.0;     // deg, global body direction (committed at the last step)
+  Vec2 pos;                // m
+  Vec2 vel;                // m/cycle
+  Vec2 accel;              // m/cycle^2, from this cycle's dash
+  double body = 0.0;       // deg, global body direction (committed at the last step)
   double body_next = 0.0;  // deg, body direction a turn this cycle has set (= body otherwise)
-  double neck = 0.0;     // deg, neck relative to the body (committed)
+  double neck = 0.0;       // deg, neck relative to the body (committed)
   double neck_next = 0.0;  // deg, neck after this cycle's turn_neck
   double stamina = 0.0;
   double effort = 1.0;
   double recovery = 1.0;
-  double capacity = 0.0;   // stamina still recoverable this half
-  int catch_ban = 0;       // cycles until the goalie may try to catch again
-  int goalie_moves = 0;    // moves made since the last catch
+  double capacity = 0.0;  // stamina still recoverable this half
+  int catch_ban = 0;      // cycles until the goalie may try to catch again
+  int goalie_moves = 0;   // moves made since the last catch
   // this cycle's bookkeeping (reset at every step)
-  bool command_done = false;    // a body command (dash, turn, kick, catch, move) was accepted
+  bool command_done = false;  // a body command (dash, turn, kick, catch, move) was accepted
   bool turn_neck_done = false;
-  bool kick_issued = false;     // sent a kick command this cycle
-  bool kicked = false;          // sent a kick in the cycle just simulated (fullstate 'k')
-  bool dash_pending = false;    // a dash waits for the step
-  double dash_power = 0.0;      // the pending dash's power (clipped)
-  double dash_dir = 0.0;        // deg, the pending dash's direction (clipped, stepped)
-  bool collided_ball = false;   // collisions of the cycle just simulated
+  bool kick_issued = false;    // sent a kick command this cycle
+  bool kicked = false;         // sent a kick in the cycle just simulated (fullstate 'k')
+  bool dash_pending = false;   // a dash waits for the step
+  double dash_power = 0.0;     // the pending dash's power (clipped)
+  double dash_dir = 0.0;       // deg, the pending dash's direction (clipped, stepped)
+  bool collided_ball = false;  // collisions of the cycle just simulated
   bool collided_player = false;
   bool collided_post = false;
   CommandCounts counts;
@@ -77,34 +77,34 @@ struct RefereeState {
   Vec2 prev_ball_pos;             // m, the ball at the previous analysis (goal-line crossing)
   int after_goal_time = 0;        // cycles since the goal
   // set plays (FreeKickRef)
-  bool kick_taken = false;        // the set play's kick was taken
-  int taker = -1;                 // slot of the set play's kicker
-  int taker_dashes = 0;           // its dash count when it kicked
-  int drop_timer = -1;            // cycles until an untaken set play becomes a drop ball
-  int fault_counter = 0;          // cycles spent in a free-kick fault
+  bool kick_taken = false;  // the set play's kick was taken
+  int taker = -1;           // slot of the set play's kicker
+  int taker_dashes = 0;     // its dash count when it kicked
+  int drop_timer = -1;      // cycles until an untaken set play becomes a drop ball
+  int fault_counter = 0;    // cycles spent in a free-kick fault
   // catches (CatchRef)
-  int catch_counter = 0;          // cycles spent in a catch fault or back pass
-  int last_passer = -1;           // slot of the last kicker (back-pass rule)
-  int before_passer = -1;         // slot of the kicker before it
+  int catch_counter = 0;   // cycles spent in a catch fault or back pass
+  int last_passer = -1;    // slot of the last kicker (back-pass rule)
+  int before_passer = -1;  // slot of the kicker before it
   int last_pass_time = -1;
   std::array<bool, 2> touched{};  // left / right touched the ball in this cycle
   // ball stuck (BallStuckRef)
-  Vec2 stuck_anchor;              // m, centre of the circle the ball has not left
-  int stuck_cycles = 0;           // cycles it has stayed within ball_stuck_area of it
+  Vec2 stuck_anchor;     // m, centre of the circle the ball has not left
+  int stuck_cycles = 0;  // cycles it has stayed within ball_stuck_area of it
 };
 
 // The whole state.
 struct World {
-  int time = 0;               // cycles, the server's clock (stands still in stoppages)
-  int stoppage_time = 0;      // cycles since the clock last moved
+  int time = 0;           // cycles, the server's clock (stands still in stoppages)
+  int stoppage_time = 0;  // cycles since the clock last moved
   PlayMode play_mode = PlayMode::kBeforeKickOff;
   Side kick_off_side = Side::kLeft;  // who takes the next set play
   std::array<int, 2> score{};        // left, right
   Ball ball;
   std::array<Player, kMaxPlayers> players;
-  int ball_catcher = -1;      // slot of the goalie holding the ball, -1 if none
+  int ball_catcher = -1;  // slot of the goalie holding the ball, -1 if none
   RefereeState referee;
-  Rng rng;                    // every random draw of the simulation comes from here
+  Rng rng;  // every random draw of the simulation comes from here
 
   // The player of side's unum.
   Player& player(Side side, int unum) { return players[SlotOf(side, unum)]; }
