@@ -52,6 +52,10 @@ imbbop_add_layer(sim
   SOURCES src/sim/params.cc src/sim/play_mode.cc src/sim/rng.cc src/sim/world.cc src/sim/step.cc
           src/sim/referee.cc
   DEPS imbbop::geom)
+imbbop_add_layer(model
+  SOURCES src/model/imbbop.cc src/model/ball.cc src/model/estimate.cc src/model/shot.cc
+          src/model/steal.cc src/model/breakaway.cc
+  DEPS imbbop::sim)
 imbbop_add_layer(io
   SOURCES src/io/server_conf.cc src/io/protocol.cc src/io/trace.cc
   DEPS imbbop::sim PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
@@ -72,7 +76,7 @@ if(IMBBOP_TOOLS)
     tools/imbbop/main.cc tools/imbbop/cmd_demo.cc tools/imbbop/cmd_params.cc
     tools/imbbop/cmd_conformance.cc)
   target_compile_definitions(imbbop PRIVATE IMBBOP_VERSION="${PROJECT_VERSION}")
-  target_link_libraries(imbbop PRIVATE imbbop::sim imbbop::io CLI11::CLI11 fmt::fmt imbbop_options)
+  target_link_libraries(imbbop PRIVATE imbbop::sim imbbop::model imbbop::io CLI11::CLI11 fmt::fmt imbbop_options)
   install(TARGETS imbbop RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 
