@@ -22,8 +22,9 @@ StealExplain CyclesToSteal(const Params& params, Vec2 ball, Vec2 holder,
   // the opponent only has to get the ball within its own kickable area
   e.steal_point = d > area ? ball + to_opp * (area / d) : e.opponent;
   e.distance = std::max(0.0, d - area);
-  // is the holder in the way (within 2 player_size of the opponent's straight path)?
-  const Vec2 seg = e.steal_point - e.opponent;
+  // is the holder in the way (within 2 player_size of the opponent's straight path to the
+  // ball, which the holder shields)?
+  const Vec2 seg = ball - e.opponent;
   const double seg_len2 = seg.r2();
   if (seg_len2 > 0.0) {
     const double s = (holder - e.opponent).dot(seg) / seg_len2;
