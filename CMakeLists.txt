@@ -56,9 +56,18 @@ imbbop_add_layer(model
   SOURCES src/model/imbbop.cc src/model/ball.cc src/model/estimate.cc src/model/shot.cc
           src/model/steal.cc src/model/breakaway.cc
   DEPS imbbop::sim)
+imbbop_add_layer(agent
+  SOURCES src/agent/belief.cc src/agent/skills.cc src/agent/strategy.cc src/agent/striker.cc
+          src/agent/striker_imbbop.cc src/agent/striker_steal.cc src/agent/striker_margin.cc
+          src/agent/striker_distance.cc src/agent/goalie.cc src/agent/goalie_wait.cc
+          src/agent/goalie_runout.cc
+  DEPS imbbop::model)
 imbbop_add_layer(io
-  SOURCES src/io/server_conf.cc src/io/protocol.cc src/io/trace.cc
+  SOURCES src/io/server_conf.cc src/io/protocol.cc src/io/trace.cc src/io/rcg.cc
   DEPS imbbop::sim PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
+imbbop_add_layer(experiment
+  SOURCES src/experiment/stats.cc src/experiment/breakaway.cc
+  DEPS imbbop::agent)
 
 install(DIRECTORY include/imbbop DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT imbbopTargets NAMESPACE imbbop:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/imbbop)
@@ -74,7 +83,7 @@ if(IMBBOP_TOOLS)
   find_package(CLI11 REQUIRED)
   add_executable(imbbop
     tools/imbbop/main.cc tools/imbbop/cmd_demo.cc tools/imbbop/cmd_params.cc
-    tools/imbbop/cmd_conformance.cc)
+    tools/imbbop/cmd_conformance.cc tools/imbbop/cmd_shot.cc tools/imbbop/svg.cc)
   target_compile_definitions(imbbop PRIVATE IMBBOP_VERSION="${PROJECT_VERSION}")
   target_link_libraries(imbbop PRIVATE imbbop::sim imbbop::model imbbop::io CLI11::CLI11 fmt::fmt imbbop_options)
   install(TARGETS imbbop RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

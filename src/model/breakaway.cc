@@ -19,7 +19,8 @@ bool BreakawayCone::Contains(Vec2 p) const {
   const double along = v.dot(u);
   if (along <= 0.0 || along > d + 1e-9) return false;
   const double side = std::fabs(v.cross(u));
-  return side <= along * std::tan(half_angle());
+  // tan(half_angle) without the trigonometry
+  return side <= along * (half_width / std::min(d, min_distance));
 }
 
 BreakawayCone MakeCone(const Params& params, Vec2 vertex, Side attacking, double min_distance) {

@@ -10,32 +10,6 @@
 namespace imbbop::model {
 namespace {
 
-double Reach(const Params& params, const ShotOptions& o) {
-  if (o.goalie_reach >= 0.0) return o.goalie_reach;
-  return std::hypot(params.catchable_area_l, params.catchable_area_w * 0.5);
-}
-
-MoverLimits GoalieLimits(const Params& params) {
-  MoverLimits m;
-  m.speed_max = params.player_speed_max;
-  m.accel_max = params.dash_power_rate * params.max_dash_power * params.effort_init;
-  m.decay = params.player_decay;
-  m.turn_max = params.maxmoment;
-  m.inertia = params.inertia_moment;
-  m.turn_tolerance = 10.0;
-  return m;
-}
-
-// cycles for the goalie at g (facing body) to get within reach of p
-double GoalieCycles(const Params& params, const ShotOptions& o, const ShotInput& in, Vec2 g, Vec2 p,
-                    double reach) {
-  const double dist = g.dist(p) - reach;
-  if (dist <= 0.0) return 0.0;
-  const double turn =
-      o.bound == Bound::kDynamics ? NormalizeDeg((p - g).th_deg() - in.goalie_body) : 0.0;
-  return MinSteps(o.bound, GoalieLimits(params), dist, turn);
-}
-
 void Check(const ShotInput& in) {
   if (!std::isfinite(in.ball.x) || !std::isfinite(in.ball.y) || !std::isfinite(in.goalie.pos.x) ||
       !std::isfinite(in.goalie.pos.y)) {
@@ -56,39 +30,107 @@ std::array<Vec2, 2> ShotTargets(const Params& params, const ShotOptions& o) {
   return {Vec2{x, -y}, Vec2{x, y}};
 }
 
-ShotExplain ExplainShotAt(const Params& params, const ShotInput& in, Vec2 target,
-                          const ShotOptions& o) {
+ShotModel::ShotModel(const Params& params, const ShotOptions& options)
+    : ball_decay_(params.ball_decay),
+      goal_line_(Params::kPitchLength * 0.5 + params.ball_size),
+      options_(options),
+      reach_(options.goalie_reach >= 0.0
+                 ? options.goalie_reach
+                 : std::sqrt(params.catchable_area_l * params.catchable_area_l +
+                             0.25 * params.catchable_area_w * params.catchable_area_w)),
+      player_speed_max_(params.player_speed_max),
+      targets_(ShotTargets(params, options)) {
+  goalie_.speed_max = params.player_speed_max;
+  goalie_.accel_max = params.dash_power_rate * params.max_dash_power * params.effort_init;
+  goalie_.decay = params.player_decay;
+  goalie_.turn_max = params.maxmoment;
+  goalie_.inertia = params.inertia_moment;
+  goalie_.turn_tolerance = 10.0;
+  if (options_.teammate_shot.speed <= 0.0) options_.teammate_shot = IdealShot(params);
+  double f = 0.0, d = 1.0;
+  for (int k = 0; k <= kTable; ++k) {
+    unit_dist_[k] = f;
+    f += d;
+    d *= ball_decay_;
+  }
+}
+
+double ShotModel::BallDist(double v, int k) const {
+  if (k <= kTable) return v * unit_dist_[k];
+  return v * (ball_decay_ >= 1.0 ? k : (1.0 - std::pow(ball_decay_, k)) / (1.0 - ball_decay_));
+}
+
+std::optional<int> ShotModel::Cycles(double v, double dist) const {
+  if (dist <= 0.0) return 0;
+  if (!(v > 0.0)) return std::nullopt;
+  const double need = dist / v;  // in units of the table
+  if (ball_decay_ < 1.0 && need >= 1.0 / (1.0 - ball_decay_)) return std::nullopt;
+  if (need <= unit_dist_[kTable]) {
+    // the table is increasing: binary search for the first k with unit_dist_[k] >= need
+    const auto it = std::lower_bound(unit_dist_.begin(), unit_dist_.end(), need - 1e-12);
+    return static_cast<int>(it - unit_dist_.begin());
+  }
+  Params p;
+  p.ball_decay = ball_decay_;
+  return BallCycles(p, v, dist);
+}
+
+double ShotModel::GoalieCycles(const ShotInput& in, Vec2 g, Vec2 p) const {
+  const double dist = g.dist(p) - reach_;
+  if (dist <= 0.0) return 0.0;
+  const double turn =
+      options_.bound == Bound::kDynamics ? NormalizeDeg((p - g).th_deg() - in.goalie_body) : 0.0;
+  return MinSteps(options_.bound, goalie_, dist, turn);
+}
+
+ShotExplain ShotModel::ExplainAt(const ShotInput& in, Vec2 target) const {
   ShotExplain e;
   e.target = target;
-  const double reach = Reach(params, o);
-  const double vmax = params.player_speed_max;
   const Vec2 path = target - in.ball;
   const double len = path.r();
   const Vec2 u = len > 0.0 ? path / len : Vec2{1.0, 0.0};
   const double delay = in.kick_cycles - 1;
+  // where along the path the ball is past the goal line (a goal, no longer stoppable); a
+  // target short of the line (or a path along it) ends at the target
+  double len_goal = len;
+  if (std::fabs(u.x) > 1e-9 && std::fabs(target.x) >= goal_line_ - 1.0) {
+    len_goal = std::max(len, (std::copysign(goal_line_, target.x) - in.ball.x) / u.x);
+  }
   // distance from the goalie (as seen) to the segment ball -> target
   const double s_seen = std::clamp((in.goalie.pos - in.ball).dot(u), 0.0, len);
   e.path_distance = in.goalie.pos.dist(in.ball + u * s_seen);
-  const auto to_target = BallCycles(params, in.speed, len);
-  e.reaches_target = to_target.has_value();
+  // the goal is scored in the step in which the ball passes len_goal
+  const auto goal_cycle = Cycles(in.speed, std::nextafter(len_goal, 1e300));
+  e.reaches_target = goal_cycle.has_value();
+  // the last cycle at which the ball can still be stopped
+  const int last = goal_cycle ? std::max(0, *goal_cycle - 1) : kTable;
 
-  if (o.rule == BlockingRule::kClosestPoint) {
-    e.blocking_point = in.ball + u * s_seen;
-    e.goalie = in.goalie.BestCaseToward(e.blocking_point, vmax);
-    const auto n = BallCycles(params, in.speed, s_seen);
-    e.ball_to_goalie_cycles = n ? delay + *n : kNever;
-    e.goalie_to_ball_cycles = GoalieCycles(params, o, in, e.goalie, e.blocking_point, reach);
+  if (options_.rule == BlockingRule::kClosestPoint) {
+    const auto n = Cycles(in.speed, s_seen);
+    if (n && goal_cycle && *n > last) {
+      // the nearest point is past the line by the time the ball is there: the last point
+      // still in play stands in for it
+      e.blocking_point = in.ball + u * std::min(BallDist(in.speed, last), len_goal);
+      e.ball_to_goalie_cycles = delay + last;
+    } else {
+      e.blocking_point = in.ball + u * s_seen;
+      e.ball_to_goalie_cycles = n ? delay + *n : kNever;
+    }
+    e.goalie = in.goalie.BestCaseToward(e.blocking_point, player_speed_max_);
+    e.goalie_to_ball_cycles = GoalieCycles(in, e.goalie, e.blocking_point);
     return e;
   }
 
-  // kFirstReachable: walk the ball along its path, cycle by cycle
-  const int last = to_target ? *to_target : 200;
-  double s = 0.0;
+  // kFirstReachable: walk the ball along its path, cycle by cycle, until the last stoppable one
+  const double unc = in.goalie.Uncertainty(player_speed_max_);
   for (int k = 0; k <= last; ++k) {
-    s = std::min(BallDistance(params, in.speed, k), len);
+    const double s = std::min(BallDist(in.speed, k), len_goal);
     const Vec2 p = in.ball + u * s;
-    const Vec2 g = in.goalie.BestCaseToward(p, vmax);
-    const double gc = GoalieCycles(params, o, in, g, p, reach);
+    // cheap rejection before the exact bound: farther than k cycles at full speed can cover
+    const double budget = reach_ + unc + (delay + k) * player_speed_max_;
+    if (k < last && in.goalie.pos.dist2(p) > budget * budget) continue;
+    const Vec2 g = in.goalie.BestCaseToward(p, player_speed_max_);
+    const double gc = GoalieCycles(in, g, p);
     if (gc <= delay + k) {
       e.blocking_point = p;
       e.goalie = g;
@@ -97,35 +139,33 @@ ShotExplain ExplainShotAt(const Params& params, const ShotInput& in, Vec2 target
       return e;
     }
     if (k == last) {
-      // no point of the path can be reached in time: the goalie is late even at the end
+      // no point of the path in play can be reached in time: the goalie is late even there
       e.blocking_point = p;
       e.goalie = g;
-      e.ball_to_goalie_cycles = to_target ? delay + k : kNever;
+      e.ball_to_goalie_cycles = goal_cycle ? delay + k : kNever;
       e.goalie_to_ball_cycles = gc;
     }
   }
   return e;
 }
 
-ShotEval EvaluateShot(const Params& params, const ShotInput& in, const ShotOptions& o) {
+ShotEval ShotModel::Evaluate(const ShotInput& in) const {
   Check(in);
   ShotEval ev;
-  const auto targets = ShotTargets(params, o);
-  for (int i = 0; i < 2; ++i) ev.candidates[i] = ExplainShotAt(params, in, targets[i], o);
+  for (int i = 0; i < 2; ++i) ev.candidates[i] = ExplainAt(in, targets_[i]);
   ev.chosen = ev.candidates[1].path_distance > ev.candidates[0].path_distance ? 1 : 0;
   return ev;
 }
 
-BetterShotExplain BetterShot(const Params& params, const ShotInput& holder, Vec2 teammate_pos,
-                             const ShotOptions& o, double threshold) {
+BetterShotExplain ShotModel::BetterFrom(const ShotEval& holder, Vec2 teammate_pos,
+                                        const ShotInput& holder_in, double threshold) const {
   BetterShotExplain b;
-  b.holder = EvaluateShot(params, holder, o);
-  ShotInput mate = holder;
+  b.holder = holder;
+  ShotInput mate = holder_in;
   mate.ball = teammate_pos;
-  const KickPlan plan = o.teammate_shot.speed > 0.0 ? o.teammate_shot : IdealShot(params);
-  mate.speed = plan.speed;
-  mate.kick_cycles = plan.kicks;
-  b.teammate = EvaluateShot(params, mate, o);
+  mate.speed = options_.teammate_shot.speed;
+  mate.kick_cycles = options_.teammate_shot.kicks;
+  b.teammate = Evaluate(mate);
   // from the teammate's perspective T is goalie-to-ball and t ball-to-goalie
   b.holder_advantage = -b.holder.shot_margin();
   b.teammate_advantage = -b.teammate.shot_margin();
@@ -134,18 +174,47 @@ BetterShotExplain BetterShot(const Params& params, const ShotInput& holder, Vec2
   return b;
 }
 
-int BestPassTarget(const Params& params, const ShotInput& holder, std::span<const Vec2> teammates,
-                   const ShotOptions& o, double threshold) {
+BetterShotExplain ShotModel::Better(const ShotInput& holder, Vec2 teammate_pos,
+                                    double threshold) const {
+  return BetterFrom(Evaluate(holder), teammate_pos, holder, threshold);
+}
+
+int ShotModel::BestPass(const ShotInput& holder, std::span<const Vec2> teammates,
+                        double threshold) const {
+  const ShotEval own = Evaluate(holder);
   int best = -1;
   double best_adv = -kNever;
   for (std::size_t i = 0; i < teammates.size(); ++i) {
-    const BetterShotExplain b = BetterShot(params, holder, teammates[i], o, threshold);
+    const BetterShotExplain b = BetterFrom(own, teammates[i], holder, threshold);
     if (b.better_shot() && b.teammate_advantage > best_adv) {
       best_adv = b.teammate_advantage;
       best = static_cast<int>(i);
     }
   }
   return best;
+}
+
+ShotExplain ExplainShotAt(const Params& params, const ShotInput& input, Vec2 target,
+                          const ShotOptions& options) {
+  ShotOptions o = options;
+  if (o.teammate_shot.speed <= 0.0) o.teammate_shot = {1.0, 1};  // not used here
+  return ShotModel(params, o).ExplainAt(input, target);
+}
+
+ShotEval EvaluateShot(const Params& params, const ShotInput& input, const ShotOptions& options) {
+  ShotOptions o = options;
+  if (o.teammate_shot.speed <= 0.0) o.teammate_shot = {1.0, 1};  // not used here
+  return ShotModel(params, o).Evaluate(input);
+}
+
+BetterShotExplain BetterShot(const Params& params, const ShotInput& holder, Vec2 teammate_pos,
+                             const ShotOptions& options, double threshold) {
+  return ShotModel(params, options).Better(holder, teammate_pos, threshold);
+}
+
+int BestPassTarget(const Params& params, const ShotInput& holder, std::span<const Vec2> teammates,
+                   const ShotOptions& options, double threshold) {
+  return ShotModel(params, options).BestPass(holder, teammates, threshold);
 }
 
 }  // namespace imbbop::model

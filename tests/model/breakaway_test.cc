@@ -11,8 +11,8 @@ namespace {
 const Params kP = Params::Rcss19();
 
 TEST(BreakawayTest, ConeOpensToThePostsAndWidensNearTheGoal) {
-  const BreakawayCone far = MakeCone(kP, {22.5, 0}, Side::kLeft);  // 30 m out
-  EXPECT_NEAR(far.half_angle(), std::atan(7.01 / 18.0), 1e-12);  // capped at 18 m
+  const BreakawayCone far = MakeCone(kP, {22.5, 0}, Side::kLeft);   // 30 m out
+  EXPECT_NEAR(far.half_angle(), std::atan(7.01 / 18.0), 1e-12);     // capped at 18 m
   const BreakawayCone near = MakeCone(kP, {42.5, 0}, Side::kLeft);  // 10 m out
   EXPECT_NEAR(near.half_angle(), std::atan(7.01 / 10.0), 1e-12);
   // theirs uses 12 m
@@ -23,7 +23,7 @@ TEST(BreakawayTest, ConeOpensToThePostsAndWidensNearTheGoal) {
 
 TEST(BreakawayTest, ConeContainment) {
   const BreakawayCone c = MakeCone(kP, {22.5, 0}, Side::kLeft);
-  EXPECT_TRUE(c.Contains({50.0, 0.0}));   // the goalie in front of the goal
+  EXPECT_TRUE(c.Contains({50.0, 0.0}));  // the goalie in front of the goal
   EXPECT_TRUE(c.Contains({30.0, 2.0}));
   EXPECT_FALSE(c.Contains({30.0, 6.0}));  // outside the opening
   EXPECT_FALSE(c.Contains({20.0, 0.0}));  // behind the holder

@@ -12,15 +12,14 @@ const Params kP = Params::Rcss19();
 
 TEST(StealTest, CmunitedDefaults) {
   const StealOptions o;
-  EXPECT_EQ(o.kick_away_cycles, 3.0);  // "an agent can ... kick it with high power in 3 cycles"
+  EXPECT_EQ(o.kick_away_cycles, 3.0);   // "an agent can ... kick it with high power in 3 cycles"
   EXPECT_EQ(o.dribble_threshold, 1.0);  // "players only dribble when T - t < 1"
   EXPECT_EQ(o.detour_cycles, 3);        // 2 turns and a dash around the holder
 }
 
 TEST(StealTest, DistanceIsToTheKickableArea) {
   // opponent 10.085 m from the ball: it must cover 10.085 - 1.085 = 9 m: 9 / 1.05 -> 9 cycles
-  const StealExplain e =
-      CyclesToSteal(kP, {0, 0}, {-0.5, 0}, AgentEstimate::Exact({10.085, 0}));
+  const StealExplain e = CyclesToSteal(kP, {0, 0}, {-0.5, 0}, AgentEstimate::Exact({10.085, 0}));
   EXPECT_NEAR(e.distance, 9.0, 1e-9);
   EXPECT_NEAR(e.steal_point.x, kP.kickable_area(), 1e-12);
   EXPECT_FALSE(e.holder_in_way);
@@ -52,8 +51,8 @@ TEST(StealTest, HolderInTheWayAddsTheDetour) {
   EXPECT_EQ(open.run_cycles, behind.run_cycles);
   EXPECT_EQ(open.cycles_to_steal + 3, behind.cycles_to_steal);
   // off to the side by more than 2 player_size: no detour
-  EXPECT_FALSE(CyclesToSteal(kP, {0, 0}, {-0.6, 0.7}, AgentEstimate::Exact({-6.0, 0.0}))
-                   .holder_in_way);
+  EXPECT_FALSE(
+      CyclesToSteal(kP, {0, 0}, {-0.6, 0.7}, AgentEstimate::Exact({-6.0, 0.0})).holder_in_way);
 }
 
 TEST(StealTest, UnseenOpponentIsAssumedCloser) {

@@ -28,5 +28,6 @@ class CheckFailed : public std::runtime_error {
 void AddDemo(CLI::App& app);
 void AddParams(CLI::App& app);
 void AddConformance(CLI::App& app);
+void AddShot(CLI::App& app);
 
 }  // namespace imbbop::cli

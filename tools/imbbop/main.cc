@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   AddDemo(app);
   AddParams(app);
   AddConformance(app);
+  AddShot(app);
 
   try {
     app.parse(argc, argv);

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <optional>
 #include <span>
 
 #include "imbbop/geom/vec2.h"
@@ -57,7 +58,7 @@ struct ShotExplain {
   double path_distance = 0;          // m, distance from the goalie to the ball's path to target
   double ball_to_goalie_cycles = 0;  // T: cycles for the ball to reach the blocking-point
   double goalie_to_ball_cycles = 0;  // t: cycles for the goalie to get within reach of it
-  bool reaches_target = false;       // the ball gets to the target before stopping
+  bool reaches_target = false;       // the ball gets into the goal (past the line) before stopping
   // shot-margin = T - t: the smaller, the better; < 0: the ideal goalie cannot stop it.
   double shot_margin() const {
     return Prediction{ball_to_goalie_cycles, goalie_to_ball_cycles}.margin();
@@ -106,5 +107,48 @@ BetterShotExplain BetterShot(const Params& params, const ShotInput& holder, Vec2
 // The index of the best teammate to pass to by better-shot, or -1 if none is better.
 int BestPassTarget(const Params& params, const ShotInput& holder, std::span<const Vec2> teammates,
                    const ShotOptions& options = {}, double threshold = 5.0);
+
+// The same models with everything that depends only on Params and options computed once
+// (decay powers, reach, the goalie's limits, the ideal teammate shot): what an agent evaluating
+// shots every cycle should use. The free functions above build one per call.
+class ShotModel {
+ public:
+  // Precomputes for params and options (IdealShot's search runs here unless
+  // options.teammate_shot is set).
+  explicit ShotModel(const Params& params, const ShotOptions& options = {});
+  // As EvaluateShot.
+  ShotEval Evaluate(const ShotInput& input) const;
+  // As ExplainShotAt.
+  ShotExplain ExplainAt(const ShotInput& input, Vec2 target) const;
+  // As BetterShot.
+  BetterShotExplain Better(const ShotInput& holder, Vec2 teammate_pos,
+                           double threshold = 5.0) const;
+  // As BestPassTarget (the holder's shot evaluated once).
+  int BestPass(const ShotInput& holder, std::span<const Vec2> teammates,
+               double threshold = 5.0) const;
+  // The ideal teammate shot used by Better.
+  const KickPlan& teammate_shot() const { return options_.teammate_shot; }
+  // The goalie's reach (m).
+  double reach() const { return reach_; }
+  // The shot-targets.
+  const std::array<Vec2, 2>& targets() const { return targets_; }
+
+ private:
+  static constexpr int kTable = 256;                    // cycles of the ball-distance table
+  double BallDist(double v, int k) const;               // m covered in k cycles at v
+  std::optional<int> Cycles(double v, double d) const;  // BallCycles from the table
+  double GoalieCycles(const ShotInput& in, Vec2 g, Vec2 p) const;
+  BetterShotExplain BetterFrom(const ShotEval& holder, Vec2 teammate_pos,
+                               const ShotInput& holder_in, double threshold) const;
+
+  double ball_decay_;
+  double goal_line_;  // |x| the ball must pass to score: 52.5 + ball_size
+  ShotOptions options_;
+  double reach_;
+  double player_speed_max_;
+  MoverLimits goalie_;
+  std::array<Vec2, 2> targets_;
+  std::array<double, kTable + 1> unit_dist_;  // (1 - decay^k) / (1 - decay)
+};
 
 }  // namespace imbbop::model

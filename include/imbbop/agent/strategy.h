@@ -1,0 +1,94 @@
+// Strategies: agents that turn a Belief into commands, found by name in a registry and built
+// from strings such as "imbbop(margin=1,steal=6)", "runout(at=24)" or the paper's aliases.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "imbbop/agent/belief.h"
+#include "imbbop/sim/params.h"
+#include "imbbop/sim/step.h"
+
+namespace imbbop::agent {
+
+// A strategy string that names nothing registered, or has a bad parameter: what() says which.
+class StrategyError : public std::invalid_argument {
+ public:
+  using std::invalid_argument::invalid_argument;
+};
+
+// What a striker's shot looked like, for tests and analysis.
+struct ShotRecord {
+  int time = 0;                  // cycle of the decision
+  double goal_distance = 0.0;    // m, ball to the goal centre when it decided
+  double shot_margin = 0.0;      // cycles, the model's shot-margin then (kNever if not computed)
+  double cycles_to_steal = 0.0;  // cycles, the goalie's then
+};
+
+// An agent: one player's decision maker. Strategies never read the World, only the Belief.
+class Agent {
+ public:
+  virtual ~Agent() = default;
+  // This cycle's commands.
+  virtual PlayerCommands Act(const Params& params, const Belief& belief) = 0;
+  // Forget everything about the previous trial.
+  virtual void Reset() {}
+  // The strategy's canonical spec, e.g. "imbbop(margin=1,steal=6)".
+  virtual std::string Spec() const = 0;
+  // A striker's shot decision in the current trial, if it has shot.
+  virtual std::optional<ShotRecord> shot() const { return std::nullopt; }
+  // A goalie: whether it has left its line (run out or gone for the ball) in this trial.
+  virtual bool left_line() const { return false; }
+};
+
+// A parsed strategy string: its registered name and parameter values.
+struct StrategySpec {
+  std::string name;                      // canonical name ("imbbop", "runout", ...)
+  std::map<std::string, double> params;  // every parameter, defaults filled in
+  std::string alias;                     // the alias it was given by ("s1"), if any
+  // The canonical string, e.g. "runout(at=24)".
+  std::string ToString() const;
+  // A short label for tables: the alias if any, else ToString().
+  std::string Label() const;
+};
+
+// One parameter of a strategy.
+struct ParamSpec {
+  std::string name;
+  double default_value;
+  double min, max;  // allowed range, inclusive
+  std::string doc;  // unit and meaning
+};
+
+// A registered strategy.
+struct StrategyInfo {
+  std::string name;
+  std::string role;  // "striker" or "goalie"
+  std::string doc;
+  std::vector<ParamSpec> params;
+  std::unique_ptr<Agent> (*make)(const Params& params, const StrategySpec& spec);
+};
+
+// Every registered strategy, strikers then goalies.
+const std::vector<StrategyInfo>& Strategies();
+// The paper's aliases: s1..s5, g1..g3, to their strategy strings.
+const std::vector<std::pair<std::string, std::string>>& Aliases();
+
+// Parses "name", "name(k=v,...)" or an alias for role ("striker"/"goalie"); throws
+// StrategyError for an unknown name, a name of the other role, an unknown parameter, a value
+// that is not a number or out of range, or malformed syntax.
+StrategySpec ParseStrategy(std::string_view text, std::string_view role);
+
+// Parses a comma-free list: "all" gives the paper's set for role (s1..s5 or g1..g3).
+std::vector<StrategySpec> ParseStrategyList(const std::vector<std::string>& items,
+                                            std::string_view role);
+
+// Builds the agent a spec describes (ParseStrategy's output).
+std::unique_ptr<Agent> MakeAgent(const Params& params, const StrategySpec& spec);
+
+}  // namespace imbbop::agent

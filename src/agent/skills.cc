@@ -1,0 +1,206 @@
+#include "imbbop/agent/skills.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "imbbop/model/ball.h"
+#include "imbbop/model/imbbop.h"
+
+namespace imbbop::agent {
+namespace {
+
+model::MoverLimits Limits(const Params& p, double effort) {
+  model::MoverLimits m;
+  m.speed_max = p.player_speed_max;
+  m.accel_max = p.dash_power_rate * p.max_dash_power * effort;
+  m.decay = p.player_decay;
+  m.turn_max = p.maxmoment;
+  m.inertia = p.inertia_moment;
+  m.turn_tolerance = 10.0;
+  return m;
+}
+
+// the kick-power rate at the ball's place relative to the player (rcssserver's kick formula)
+double KickRate(const Params& p, const PlayerBelief& me, Vec2 ball) {
+  const Vec2 rel = ball - me.pos;
+  const double dir_diff = std::fabs(NormalizeRad(rel.th() - Deg2Rad(me.body)));
+  const double dist = std::max(0.0, rel.r() - p.player_size - p.ball_size);
+  return p.kick_power_rate * (1.0 - 0.25 * dir_diff / kPi - 0.25 * dist / p.kickable_margin);
+}
+
+// the kick giving the ball acceleration a (capped at maxpower)
+BodyCommand KickFor(const Params& p, const PlayerBelief& me, Vec2 ball, Vec2 a) {
+  const double rate = KickRate(p, me, ball);
+  const double power = rate > 0.0 ? std::min(a.r() / rate, p.maxpower) : p.maxpower;
+  return BodyCommand::Kick(power, NormalizeDeg(a.th_deg() - me.body));
+}
+
+}  // namespace
+
+Vec2 PredictBall(const Params& params, const BallBelief& ball, int k) {
+  const double d = params.ball_decay;
+  const double f = d >= 1.0 ? k : (1.0 - std::pow(d, k)) / (1.0 - d);
+  return ball.pos + ball.vel * f;
+}
+
+BodyCommand GoTo(const Params& params, const PlayerBelief& me, Vec2 target, double power,
+                 double tolerance, double stop_dist) {
+  const Vec2 to = target - me.pos;
+  if (to.r() <= stop_dist) return BodyCommand::Turn(0.0);
+  const double diff = NormalizeDeg(to.th_deg() - me.body);
+  if (std::fabs(diff) > tolerance) {
+    // the moment that turns by diff at this speed (rcssserver divides by 1 + inertia |v|)
+    const double moment = diff * (1.0 + params.inertia_moment * me.vel.r());
+    return BodyCommand::Turn(std::clamp(moment, params.minmoment, params.maxmoment));
+  }
+  return BodyCommand::Dash(power);
+}
+
+Interception PredictInterception(const Params& params, const PlayerBelief& me,
+                                 const BallBelief& ball, double reach, int max_cycles) {
+  const model::MoverLimits m = Limits(params, 1.0);
+  Interception best;
+  Vec2 p = ball.pos;
+  Vec2 v = ball.vel;
+  for (int k = 0; k <= max_cycles; ++k) {
+    const Vec2 to = p - me.pos;
+    const double dist = to.r() - reach;
+    const double turn = NormalizeDeg(to.th_deg() - me.body);
+    const double v0 = std::max(0.0, me.vel.dot(to.with_length(1.0)));
+    const double need = model::MinSteps(model::Bound::kDynamics, m, dist, turn, v0, k + 1);
+    if (need <= k) {
+      best = {true, k, p};
+      return best;
+    }
+    p += v;
+    v *= params.ball_decay;
+  }
+  best.point = p;
+  return best;
+}
+
+BodyCommand Intercept(const Params& params, const Belief& b, double reach) {
+  const Interception i = PredictInterception(params, b.me(), b.ball, reach);
+  const Vec2 target = i.reachable ? i.point : b.ball.pos;
+  // running: a few degrees off are cheaper than the cycle a turn costs, unless it is close
+  const double tolerance = b.me().pos.dist(target) > 3.0 ? 20.0 : 10.0;
+  return GoTo(params, b.me(), target, 100.0, tolerance, 0.0);
+}
+
+BodyCommand KickToward(const Params& params, const PlayerBelief& me, const BallBelief& ball,
+                       Vec2 target, double speed, double* achieved) {
+  const Vec2 u = (target - ball.pos).with_length(1.0);
+  const double s_max = model::OneKickSpeed(params, me.pos, me.body, ball.pos, ball.vel, u);
+  double s = std::min(speed, s_max);
+  if (s <= 0.0) {
+    // one kick cannot send it that way: push as hard as possible along the direction
+    if (achieved != nullptr) *achieved = 0.0;
+    return KickFor(params, me, ball.pos, u * params.ball_accel_max);
+  }
+  if (achieved != nullptr) *achieved = s;
+  return KickFor(params, me, ball.pos, u * s - ball.vel);
+}
+
+BodyCommand ShootAt(const Params& params, const Belief& b, Vec2 target, bool* final_kick) {
+  const PlayerBelief& me = b.me();
+  const Vec2 u = (target - b.ball.pos).with_length(1.0);
+  const double s1 = model::OneKickSpeed(params, me.pos, me.body, b.ball.pos, b.ball.vel, u);
+  *final_kick = true;
+  if (s1 >= params.ball_speed_max - 0.05) return KickToward(params, me, b.ball, target, s1);
+  // a first kick that leaves the ball in front of the player, still kickable, moving along the
+  // shot; the player drifts by its velocity meanwhile
+  const double max_a1 = model::MaxKickAccel(params, me.pos, me.body, b.ball.pos);
+  const Vec2 next_me = me.pos + me.vel;
+  PlayerBelief me_next = me;
+  me_next.pos = next_me;
+  me_next.vel = me.vel * params.player_decay;
+  double best = s1 + 0.15;  // a set-up kick costs a cycle: only worth it for a real gain
+  Vec2 best_a1;
+  bool setup = false;
+  for (const double r : {0.5, 0.7, 0.9}) {
+    for (const double ang : {0.0, -30.0, 30.0, -60.0, 60.0}) {
+      const Vec2 b1 = next_me + Vec2::FromPolarDeg(r, me.body + ang);
+      const Vec2 a1 = b1 - (b.ball.pos + b.ball.vel);
+      if (a1.r() > max_a1) continue;
+      const Vec2 v1 = (b.ball.vel + a1) * params.ball_decay;
+      const Vec2 u2 = (target - b1).with_length(1.0);
+      const double s2 = model::OneKickSpeed(params, me_next.pos, me.body, b1, v1, u2);
+      if (s2 > best) {
+        best = s2;
+        best_a1 = a1;
+        setup = true;
+      }
+    }
+  }
+  if (!setup) return KickToward(params, me, b.ball, target, s1);
+  *final_kick = false;
+  return KickFor(params, me, b.ball.pos, best_a1);
+}
+
+BodyCommand Dribble(const Params& params, const Belief& b, Vec2 target, double speed) {
+  const PlayerBelief& me = b.me();
+  const double area = params.kickable_area();
+  if (b.ball.pos.dist2(me.pos) > area * area) return Intercept(params, b, area * 0.6);
+  Vec2 dir = (target - b.ball.pos).with_length(1.0);
+  // keep the ball away from the nearest opponent when it is close to the dribbling line
+  const int opp = b.NearestOpponent(b.ball.pos);
+  if (opp >= 0) {
+    const Vec2 to_opp = b.players[opp].pos - b.ball.pos;
+    const double dist = to_opp.r();
+    const double off = NormalizeDeg(to_opp.th_deg() - dir.th_deg());
+    if (dist < 8.0 && std::fabs(off) < 30.0) {
+      const double turn = (off >= 0.0 ? -1.0 : 1.0) * 20.0 * (1.0 - dist / 8.0);
+      dir = Vec2::FromPolarDeg(1.0, dir.th_deg() + turn);
+    }
+  }
+  // the speed that keeps the ball about 0.7 m ahead after this kick and two dashes (a 1-D
+  // look-ahead of the player along dir with rcssserver's dash and decay), at most speed
+  const double accel = params.dash_power_rate * params.max_dash_power * b.effort;
+  double best_s = 0.3, best_err = 1e9;
+  for (double s = 0.3; s <= speed + 1e-9; s += 0.05) {
+    double p = 0.0, v = std::max(0.0, me.vel.dot(dir));
+    double q = (b.ball.pos - me.pos).dot(dir), w = s;
+    p += v;  // the kick cycle: no dash
+    v *= params.player_decay;
+    q += w;
+    w *= params.ball_decay;
+    for (int k = 0; k < 2; ++k) {
+      v = std::min(v + accel, params.player_speed_max);
+      p += v;
+      v *= params.player_decay;
+      q += w;
+      w *= params.ball_decay;
+    }
+    const double err = std::fabs(q - p - 0.7);
+    if (err < best_err) {
+      best_err = err;
+      best_s = s;
+    }
+  }
+  return KickToward(params, me, b.ball, b.ball.pos + dir * 10.0, best_s);
+}
+
+BodyCommand CatchIfPossible(const Params& params, const Belief& b) {
+  const PlayerBelief& me = b.me();
+  if (!me.goalie || b.catch_ban > 0 || b.play_mode != PlayMode::kPlayOn || b.holding_ball) {
+    return {};
+  }
+  // only inside the own penalty area (a catch outside is a catch fault)
+  const double s = me.side == Side::kLeft ? -1.0 : 1.0;
+  const Vec2 ball = b.ball.pos;
+  if (s * ball.x < Params::kPitchLength * 0.5 - Params::kPenaltyAreaLength ||
+      std::fabs(ball.y) > Params::kPenaltyAreaWidth * 0.5) {
+    return {};
+  }
+  const Vec2 rel = ball - me.pos;
+  const double dir = std::clamp(NormalizeDeg(rel.th_deg() - me.body), params.min_catch_angle,
+                                params.max_catch_angle);
+  const Vec2 local = rel.rotated(-Deg2Rad(me.body + dir));
+  if (local.x < 0.0 || local.x > params.catchable_area_l ||
+      std::fabs(local.y) > params.catchable_area_w * 0.5) {
+    return {};
+  }
+  return BodyCommand::Catch(dir);
+}
+
+}  // namespace imbbop::agent

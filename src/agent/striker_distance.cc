@@ -1,0 +1,29 @@
+// distance(d=17): the paper's strategies 4 (d = 17) and 5 (d = 25): shoot as soon as the ball
+// is within d m of the goal centre (no model).
+#include "strategies.h"
+#include "striker.h"
+
+namespace imbbop::agent::detail {
+namespace {
+
+class DistanceStriker : public Striker {
+ public:
+  DistanceStriker(const Params& p, const StrategySpec& s)
+      : Striker(p), spec_(s), d_(s.params.at("d")) {}
+  std::string Spec() const override { return spec_.ToString(); }
+
+ protected:
+  bool ShouldShoot(const ShotContext& c) const override { return c.goal_distance <= d_; }
+
+ private:
+  StrategySpec spec_;
+  double d_;
+};
+
+}  // namespace
+
+std::unique_ptr<Agent> MakeDistanceStriker(const Params& p, const StrategySpec& s) {
+  return std::make_unique<DistanceStriker>(p, s);
+}
+
+}  // namespace imbbop::agent::detail
