@@ -83,17 +83,20 @@ std::vector<model::ShotInput> RandomShots(const Params& p, std::uint64_t seed) {
   return v;
 }
 
-// EvaluateShot: both shot-targets, the chosen one; arg 0 kClosestPoint, 1 kFirstReachable
+// ShotModel::Evaluate (what an agent calls every cycle; the model built once): both
+// shot-targets, the chosen one; arg 0 kClosestPoint, 1 kFirstReachable
 void BM_EvaluateShot(benchmark::State& state) {
   const Params p = Params::Rcss19();
   const std::vector<model::ShotInput> shots = RandomShots(p, 1);
   model::ShotOptions o;
   o.rule = state.range(0) == 0 ? model::BlockingRule::kClosestPoint
                                : model::BlockingRule::kFirstReachable;
+  o.teammate_shot = model::IdealShot(p);
+  const model::ShotModel m(p, o);
   std::size_t i = 0;
   const std::int64_t allocs = g_allocs.load(std::memory_order_relaxed);
   for (auto _ : state) {
-    model::ShotEval e = model::EvaluateShot(p, shots[i++ & (kSituations - 1)], o);
+    model::ShotEval e = m.Evaluate(shots[i++ & (kSituations - 1)]);
     benchmark::DoNotOptimize(e);
   }
   ReportAllocs(state, allocs);
@@ -114,11 +117,12 @@ void BM_BetterShot10(benchmark::State& state) {
   o.rule = state.range(0) == 0 ? model::BlockingRule::kClosestPoint
                                : model::BlockingRule::kFirstReachable;
   o.teammate_shot = model::IdealShot(p);
+  const model::ShotModel m(p, o);
   std::size_t i = 0;
   const std::int64_t allocs = g_allocs.load(std::memory_order_relaxed);
   for (auto _ : state) {
     const std::size_t k = i++ & (kSituations - 1);
-    int best = model::BestPassTarget(p, holders[k], mates[k], o, 5.0);
+    int best = m.BestPass(holders[k], mates[k], 5.0);
     benchmark::DoNotOptimize(best);
   }
   ReportAllocs(state, allocs);

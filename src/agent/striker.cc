@@ -6,7 +6,21 @@
 
 namespace imbbop::agent::detail {
 
-Striker::Striker(const Params& params) : ideal_(model::IdealShot(params)) {}
+namespace {
+
+model::ShotOptions Options(const model::KickPlan& ideal, Side attacking) {
+  model::ShotOptions o;
+  o.attacking = attacking;
+  o.teammate_shot = ideal;
+  return o;
+}
+
+}  // namespace
+
+Striker::Striker(const Params& params)
+    : ideal_(model::IdealShot(params)),
+      left_(params, Options(ideal_, Side::kLeft)),
+      right_(params, Options(ideal_, Side::kRight)) {}
 
 void Striker::Reset() {
   shooting_ = false;
@@ -42,9 +56,8 @@ PlayerCommands Striker::Act(const Params& params, const Belief& b) {
   c.goal_distance = b.ball.pos.dist(goal);
   c.shot_margin = model::kNever;
   c.cycles_to_steal = model::kNever;
-  model::ShotOptions so;
-  so.attacking = me.side;
-  c.shot_target = model::ShotTargets(params, so)[b.ball.pos.y > 0.0 ? 0 : 1];
+  const model::ShotModel& shots = me.side == Side::kLeft ? left_ : right_;
+  c.shot_target = shots.targets()[b.ball.pos.y > 0.0 ? 0 : 1];
   const int g = b.OpponentGoalie();
   if (g >= 0) {
     model::ShotInput in;
@@ -53,7 +66,7 @@ PlayerCommands Striker::Act(const Params& params, const Belief& b) {
     in.kick_cycles = ideal_.kicks;
     in.goalie = b.players[g].estimate();
     in.goalie_body = b.players[g].body;
-    const model::ShotEval e = model::EvaluateShot(params, in, so);
+    const model::ShotEval e = shots.Evaluate(in);
     c.shot_margin = e.shot_margin();
     c.shot_target = e.best().target;
     c.cycles_to_steal =
