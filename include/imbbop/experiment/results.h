@@ -1,0 +1,33 @@
+// Result files of a breakaway study: JSON (the source of truth), CSV, and writing any file
+// atomically (a temporary file renamed into place, so nothing is left half-written).
+#pragma once
+
+#include <string>
+#include <string_view>
+
+#include "imbbop/experiment/breakaway.h"
+
+namespace imbbop::experiment {
+
+// What a study's files record besides the results.
+struct StudyMeta {
+  std::string version;   // imbbop's version
+  std::string profile;   // parameter profile name, or the conf file it came from
+  std::string command;   // the command line that produced it
+};
+
+// The study as JSON text: meta, seed, cycles per pairing, setup, every parameter, and per
+// cell striker, goalie, cycles, attempts, goals, caught, missed, timeouts, shots, mean shot
+// distance, goal rate with its Wilson 95% interval; plus pairwise tests between strikers
+// against each goalie (two-proportion z and Fisher exact p-values, Holm-adjusted).
+std::string StudyJson(const StudyConfig& config, const StudyResult& result, const StudyMeta& meta);
+
+// One CSV row per cell with a header row: striker,goalie,cycles,attempts,goals,caught,missed,
+// timeouts,goal_rate,wilson_lo,wilson_hi,mean_shot_distance_m.
+std::string StudyCsv(const StudyResult& result);
+
+// Writes text to path through path + ".tmp" and a rename; throws std::runtime_error naming the
+// path if it cannot (the temporary file is removed).
+void WriteFileAtomic(const std::string& path, std::string_view text);
+
+}  // namespace imbbop::experiment
