@@ -66,8 +66,9 @@ imbbop_add_layer(io
   SOURCES src/io/server_conf.cc src/io/protocol.cc src/io/trace.cc src/io/rcg.cc
   DEPS imbbop::sim PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
 imbbop_add_layer(experiment
-  SOURCES src/experiment/stats.cc src/experiment/breakaway.cc
-  DEPS imbbop::agent)
+  SOURCES src/experiment/stats.cc src/experiment/breakaway.cc src/experiment/findings.cc
+          src/experiment/results.cc
+  DEPS imbbop::agent PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
 
 install(DIRECTORY include/imbbop DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(EXPORT imbbopTargets NAMESPACE imbbop:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/imbbop)
@@ -83,9 +84,16 @@ if(IMBBOP_TOOLS)
   find_package(CLI11 REQUIRED)
   add_executable(imbbop
     tools/imbbop/main.cc tools/imbbop/cmd_demo.cc tools/imbbop/cmd_params.cc
-    tools/imbbop/cmd_conformance.cc tools/imbbop/cmd_shot.cc tools/imbbop/svg.cc)
+    tools/imbbop/cmd_conformance.cc tools/imbbop/cmd_shot.cc tools/imbbop/svg.cc
+    tools/imbbop/cmd_breakaway.cc tools/imbbop/cmd_reproduce.cc tools/imbbop/python.cc)
+  # the figure script, embedded so that an installed imbbop needs no source tree
+  file(READ ${PROJECT_SOURCE_DIR}/scripts/figure2.py IMBBOP_FIGURE2_PY)
+  file(WRITE ${PROJECT_BINARY_DIR}/generated/figure2_py.h
+       "// generated from scripts/figure2.py\n#pragma once\ninline constexpr const char* kFigure2Script = R\"PY(${IMBBOP_FIGURE2_PY})PY\";\n")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scripts/figure2.py)
+  target_include_directories(imbbop PRIVATE ${PROJECT_BINARY_DIR}/generated)
   target_compile_definitions(imbbop PRIVATE IMBBOP_VERSION="${PROJECT_VERSION}")
-  target_link_libraries(imbbop PRIVATE imbbop::sim imbbop::model imbbop::io CLI11::CLI11 fmt::fmt imbbop_options)
+  target_link_libraries(imbbop PRIVATE imbbop::sim imbbop::model imbbop::agent imbbop::experiment imbbop::io CLI11::CLI11 fmt::fmt imbbop_options)
   install(TARGETS imbbop RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 

@@ -21,9 +21,9 @@ configure: setup $(BUILD)/CMakeCache.txt
 build: configure
 	cmake --build $(BUILD) -j $(JOBS)
 
-# the main job (for now: the simulator demonstration)
+# the main job: the paper's breakaway study reproduced (table, out/report.md, out/figure2.png)
 run: build
-	./$(BUILD)/imbbop demo
+	./$(BUILD)/imbbop reproduce --out out
 
 test: build
 	ctest --test-dir $(BUILD) -j $(JOBS) --output-on-failure

@@ -64,6 +64,14 @@ Interception PredictInterception(const Params& params, const PlayerBelief& me,
   Vec2 v = ball.vel;
   for (int k = 0; k <= max_cycles; ++k) {
     const Vec2 to = p - me.pos;
+    // the speed bound first: if even running at full speed from now cannot make it, the
+    // dynamics cannot either (and this needs no square root or atan2)
+    const double budget = reach + k * m.speed_max;
+    if (to.r2() > budget * budget) {
+      p += v;
+      v *= params.ball_decay;
+      continue;
+    }
     const double dist = to.r() - reach;
     const double turn = NormalizeDeg(to.th_deg() - me.body);
     const double v0 = std::max(0.0, me.vel.dot(to.with_length(1.0)));

@@ -33,9 +33,9 @@ class Striker : public Agent {
   virtual bool ShouldShoot(const ShotContext& c) const = 0;
 
  private:
-  model::KickPlan ideal_;  // the fastest shot the model allows (constant per Params)
+  model::KickPlan ideal_;          // the fastest shot the model allows (constant per Params)
   model::ShotModel left_, right_;  // the ideal goalie model attacking either goal
-  bool shooting_ = false;  // between a set-up kick and the final kick of a shot
+  bool shooting_ = false;          // between a set-up kick and the final kick of a shot
   Vec2 target_;
   double across_y_ = 0.0;  // m, the dribble target's side, chosen once per trial (0: not yet)
   std::optional<ShotRecord> shot_;

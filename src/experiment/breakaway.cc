@@ -113,6 +113,11 @@ PairingResult RunPairing(const Params& params, const agent::StrategySpec& strike
   return r;
 }
 
+std::uint64_t ShardSeed(std::uint64_t study_seed, std::size_t cell, std::uint64_t shard) {
+  Rng r = Rng::ForStream(study_seed, (static_cast<std::uint64_t>(cell) << 32) | shard);
+  return r.Next();
+}
+
 StudyResult RunStudy(const StudyConfig& cfg) {
   const auto t0 = std::chrono::steady_clock::now();
   struct Work {
@@ -129,8 +134,7 @@ StudyResult RunStudy(const StudyConfig& cfg) {
     for (std::uint64_t k = 0; left > 0; ++k) {
       const std::int64_t b = std::min(left, shard);
       // seed of (study seed, cell, shard): independent of how the work is scheduled
-      Rng r = Rng::ForStream(cfg.seed, (static_cast<std::uint64_t>(i) << 32) | k);
-      work.push_back({i, b, r.Next()});
+      work.push_back({i, b, ShardSeed(cfg.seed, i, k)});
       left -= b;
     }
   }

@@ -67,29 +67,61 @@ KickPlan IdealShot(const Params& params) {
   if (one >= params.ball_speed_max) return best;
   // two kicks: a first kick that keeps the ball kickable (and off the player's body) and
   // moving along the shot, then the hardest kick from where it is; the player stands still
-  // facing the shot (+x)
+  // facing the shot (+x). A coarse grid over (start radius, start angle, push, push angle),
+  // then a local refinement around the best point.
   const double inner = params.player_size + params.ball_size;
   const double outer = params.kickable_area();
   const Vec2 u{1.0, 0.0};
-  constexpr int kRadii = 8, kAngles = 36, kPushes = 10;
-  for (int ir = 0; ir < kRadii; ++ir) {
-    const double r = inner + (outer - inner) * (ir + 0.5) / kRadii;
-    for (int ia = 0; ia < kAngles; ++ia) {
-      const Vec2 b0 = Vec2::FromPolar(r, 2.0 * kPi * ia / kAngles);
-      const double a0 = MaxKickAccel(params, {}, 0.0, b0);
-      for (int ip = 1; ip <= kPushes; ++ip) {
-        for (int ja = 0; ja < kAngles; ++ja) {
-          Vec2 a1 = Vec2::FromPolar(a0 * ip / kPushes, 2.0 * kPi * ja / kAngles);
-          if (a1.r() > params.ball_speed_max) a1 = a1.with_length(params.ball_speed_max);
-          const Vec2 b1 = b0 + a1;
-          const double r1 = b1.r();
-          if (r1 <= inner || r1 > outer) continue;
-          const double s = OneKickSpeed(params, {}, 0.0, b1, a1 * params.ball_decay, u);
-          if (s > best.speed) best = {s, 2};
+  auto speed = [&](double rf, double a0, double pf, double a1) {
+    const double r = inner + (outer - inner) * std::clamp(rf, 0.0, 1.0);
+    const Vec2 b0 = Vec2::FromPolar(r, a0);
+    Vec2 push = Vec2::FromPolar(MaxKickAccel(params, {}, 0.0, b0) * std::clamp(pf, 0.0, 1.0), a1);
+    if (push.r() > params.ball_speed_max) push = push.with_length(params.ball_speed_max);
+    const Vec2 b1 = b0 + push;
+    const double r1 = b1.r();
+    if (r1 <= inner || r1 > outer) return 0.0;
+    return OneKickSpeed(params, {}, 0.0, b1, push * params.ball_decay, u);
+  };
+  double x[4] = {0, 0, 0, 0};
+  double best_s = 0.0;
+  constexpr int kR = 6, kA = 18, kP = 5;
+  for (int ir = 0; ir < kR; ++ir) {
+    for (int ia = 0; ia < kA; ++ia) {
+      for (int ip = 1; ip <= kP; ++ip) {
+        for (int ja = 0; ja < kA; ++ja) {
+          const double c[4] = {(ir + 0.5) / kR, 2.0 * kPi * ia / kA, double(ip) / kP,
+                               2.0 * kPi * ja / kA};
+          const double sp = speed(c[0], c[1], c[2], c[3]);
+          if (sp > best_s) {
+            best_s = sp;
+            std::copy(c, c + 4, x);
+            if (best_s >= params.ball_speed_max) return {best_s, 2};  // the cap: done
+          }
         }
       }
     }
   }
+  double step[4] = {0.5 / kR, kPi / kA, 0.5 / kP, kPi / kA};
+  for (int level = 0; level < 6 && best_s > 0.0; ++level) {
+    const double base[4] = {x[0], x[1], x[2], x[3]};
+    for (int d0 = -1; d0 <= 1; ++d0) {
+      for (int d1 = -1; d1 <= 1; ++d1) {
+        for (int d2 = -1; d2 <= 1; ++d2) {
+          for (int d3 = -1; d3 <= 1; ++d3) {
+            const double c[4] = {base[0] + d0 * step[0], base[1] + d1 * step[1],
+                                 base[2] + d2 * step[2], base[3] + d3 * step[3]};
+            const double sp = speed(c[0], c[1], c[2], c[3]);
+            if (sp > best_s) {
+              best_s = sp;
+              std::copy(c, c + 4, x);
+            }
+          }
+        }
+      }
+    }
+    for (double& st : step) st *= 0.5;
+  }
+  if (best_s > best.speed) best = {best_s, 2};
   return best;
 }
 

@@ -29,5 +29,7 @@ void AddDemo(CLI::App& app);
 void AddParams(CLI::App& app);
 void AddConformance(CLI::App& app);
 void AddShot(CLI::App& app);
+void AddBreakaway(CLI::App& app);
+void AddReproduce(CLI::App& app);
 
 }  // namespace imbbop::cli

@@ -25,6 +25,8 @@ int main(int argc, char** argv) {
   AddParams(app);
   AddConformance(app);
   AddShot(app);
+  AddBreakaway(app);
+  AddReproduce(app);
 
   try {
     app.parse(argc, argv);

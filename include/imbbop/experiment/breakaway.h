@@ -4,6 +4,7 @@
 // per 10,000 cycles).
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -86,7 +87,12 @@ struct StudyResult {
 };
 
 // Runs the study. The results depend only on the config, never on threads: each pairing and
-// each of its shards has a seed derived from (seed, striker, goalie, shard).
+// each of its shards has a seed derived from (seed, striker, goalie, shard) by ShardSeed.
 StudyResult RunStudy(const StudyConfig& config);
+
+// The seed RunStudy gives shard k (the pairing's cycles from k * shard_cycles on) of cell
+// (row-major: striker * goalies + goalie) in a study seeded study_seed: RunPairing from it with
+// the shard's budget replays the shard, and with a smaller budget the shard's first cycles.
+std::uint64_t ShardSeed(std::uint64_t study_seed, std::size_t cell, std::uint64_t shard);
 
 }  // namespace imbbop::experiment

@@ -2,8 +2,10 @@
 // atomically (a temporary file renamed into place, so nothing is left half-written).
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "imbbop/experiment/breakaway.h"
 
@@ -11,9 +13,9 @@ namespace imbbop::experiment {
 
 // What a study's files record besides the results.
 struct StudyMeta {
-  std::string version;   // imbbop's version
-  std::string profile;   // parameter profile name, or the conf file it came from
-  std::string command;   // the command line that produced it
+  std::string version;  // imbbop's version
+  std::string profile;  // parameter profile name, or the conf file it came from
+  std::string command;  // the command line that produced it
 };
 
 // The study as JSON text: meta, seed, cycles per pairing, setup, every parameter, and per
@@ -21,6 +23,23 @@ struct StudyMeta {
 // distance, goal rate with its Wilson 95% interval; plus pairwise tests between strikers
 // against each goalie (two-proportion z and Fisher exact p-values, Holm-adjusted).
 std::string StudyJson(const StudyConfig& config, const StudyResult& result, const StudyMeta& meta);
+
+// One pairwise test: strikers a and b (indices into StudyConfig::strikers, a < b) against one
+// goalie, as StudyJson's "comparisons" lists them.
+struct StrikerComparison {
+  std::size_t goalie = 0;             // index into StudyConfig::goalies
+  std::size_t a = 0, b = 0;           // indices into StudyConfig::strikers
+  double rate_a = 0.0, rate_b = 0.0;  // goal rates (goals / attempts; 0 without attempts)
+  double z = 0.0;                     // pooled two-proportion z (TwoProportionZ), a minus b
+  double p_z = 1.0;                   // its two-sided p-value
+  double p_fisher = 1.0;              // two-sided Fisher exact p-value
+  double p_holm = 1.0;                // p_fisher Holm-adjusted within the goalie's family of pairs
+};
+
+// Every pair of strikers (a < b) against every goalie, goalie by goalie: goalies * C(strikers,
+// 2) entries. result.cells must be config.strikers x config.goalies (else std::invalid_argument).
+std::vector<StrikerComparison> CompareStrikers(const StudyConfig& config,
+                                               const StudyResult& result);
 
 // One CSV row per cell with a header row: striker,goalie,cycles,attempts,goals,caught,missed,
 // timeouts,goal_rate,wilson_lo,wilson_hi,mean_shot_distance_m.

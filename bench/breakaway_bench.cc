@@ -1,0 +1,55 @@
+// Breakaway cycles per second: physics and both agents' decisions, one pairing on one thread,
+// and the paper's whole 5 x 3 study (15 x 10,000 cycles).
+#include <benchmark/benchmark.h>
+
+#include "imbbop/agent/strategy.h"
+#include "imbbop/experiment/breakaway.h"
+
+namespace imbbop {
+namespace {
+
+// one pairing, arg: striker s1..s5 (0..4) against goalie g2
+void BM_BreakawayPairing(benchmark::State& state) {
+  const Params params = Params::Era1999();
+  const char* strikers[] = {"s1", "s2", "s3", "s4", "s5"};
+  const auto s = agent::ParseStrategy(strikers[state.range(0)], "striker");
+  const auto g = agent::ParseStrategy("g2", "goalie");
+  constexpr std::int64_t kCycles = 20000;
+  std::int64_t cycles = 0;
+  std::uint64_t seed = 1;
+  for (auto _ : state) {
+    const auto r = experiment::RunPairing(params, s, g, kCycles, seed++);
+    benchmark::DoNotOptimize(r.goals);
+    cycles += r.cycles;
+  }
+  state.counters["cycles/s"] =
+      benchmark::Counter(static_cast<double>(cycles), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_BreakawayPairing)->DenseRange(0, 4)->ArgName("striker")->Unit(benchmark::kMillisecond);
+
+// the paper's whole study: 15 pairings x 10,000 cycles, arg: threads
+void BM_PaperStudy(benchmark::State& state) {
+  experiment::StudyConfig cfg;
+  cfg.strikers = agent::ParseStrategyList({"all"}, "striker");
+  cfg.goalies = agent::ParseStrategyList({"all"}, "goalie");
+  cfg.cycles_per_pairing = 10000;
+  cfg.threads = static_cast<int>(state.range(0));
+  std::int64_t cycles = 0;
+  for (auto _ : state) {
+    const auto r = experiment::RunStudy(cfg);
+    benchmark::DoNotOptimize(r.cells.data());
+    cycles += 15 * cfg.cycles_per_pairing;
+    ++cfg.seed;
+  }
+  state.counters["cycles/s"] =
+      benchmark::Counter(static_cast<double>(cycles), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_PaperStudy)
+    ->Arg(1)
+    ->Arg(2)
+    ->ArgName("threads")
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+}  // namespace
+}  // namespace imbbop

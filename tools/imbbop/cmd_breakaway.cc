@@ -1,0 +1,601 @@
+// imbbop breakaway: the paper's isolated breakaway test ("Isolated Testing", Figure 2): every
+// striker strategy against every goalie strategy for a cycle budget per pairing; a table of
+// goals / attempts with Wilson 95% intervals, and optionally the result files (JSON, CSV) and
+// rcssserver game logs (.rcg) of the trials.
+#include <unistd.h>
+
+#include <algorithm>
+#include <atomic>
+#include <cctype>
+#include <charconv>
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <exception>
+#include <filesystem>
+#include <limits>
+#include <memory>
+#include <mutex>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <system_error>
+#include <thread>
+#include <vector>
+
+#include <fmt/core.h>
+
+#include "commands.h"
+#include "imbbop/agent/strategy.h"
+#include "imbbop/experiment/breakaway.h"
+#include "imbbop/experiment/results.h"
+#include "imbbop/experiment/stats.h"
+#include "imbbop/io/rcg.h"
+#include "imbbop/io/server_conf.h"
+#include "imbbop/sim/params.h"
+
+#ifndef IMBBOP_VERSION
+#define IMBBOP_VERSION "unknown"
+#endif
+
+namespace imbbop::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+int DefaultThreads() {
+  return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+}
+
+// the options as typed
+struct BreakawayArgs {
+  std::vector<std::string> strikers{"all"};
+  std::vector<std::string> goalies{"all"};
+  std::string profile = "era1999";
+  std::string conf;
+  std::int64_t cycles = 10000;
+  std::string seed = "1";  // parsed by Validate: CLI11 wraps "-1" into 2^64 - 1
+  int threads = DefaultThreads();
+  double start_distance = 30.0;
+  int trial_limit = 300;
+  bool list = false;
+  std::string out;
+  std::string rcg;
+  std::int64_t rcg_cycles = 10000;
+};
+
+// the validated study and where its output goes
+struct Plan {
+  experiment::StudyConfig config;
+  experiment::StudyMeta meta;
+  std::string out;  // result directory, or empty
+  std::string rcg;  // game log directory, or empty
+  std::int64_t rcg_cycles = 0;
+  std::vector<std::string> warnings;  // from --conf, shown once the input is known good
+};
+
+// --- --list ----------------------------------------------------------------------------------
+
+// the role of a strategy string's strategy ("" if it names none)
+std::string RoleOf(std::string_view spec) {
+  const std::string_view name = spec.substr(0, spec.find('('));
+  for (const agent::StrategyInfo& i : agent::Strategies()) {
+    if (i.name == name) return i.role;
+  }
+  return {};
+}
+
+void PrintList() {
+  const auto& all = agent::Strategies();
+  std::size_t name_w = 0, role_w = 0, param_w = 0, def_w = 0, range_w = 0;
+  for (const agent::StrategyInfo& i : all) {
+    name_w = std::max(name_w, i.name.size());
+    role_w = std::max(role_w, i.role.size());
+    for (const agent::ParamSpec& p : i.params) {
+      param_w = std::max(param_w, p.name.size());
+      def_w = std::max(def_w, fmt::format("{}", p.default_value).size());
+      range_w = std::max(range_w, fmt::format("[{}, {}]", p.min, p.max).size());
+    }
+  }
+  fmt::print("Strategies (name, role, description; parameters: name, default, range, meaning):\n");
+  for (const agent::StrategyInfo& i : all) {
+    fmt::print("  {:<{}}  {:<{}}  {}\n", i.name, name_w, i.role, role_w, i.doc);
+    if (i.params.empty()) fmt::print("      (no parameters)\n");
+    for (const agent::ParamSpec& p : i.params) {
+      fmt::print("      {:<{}}  default {:<{}}  range {:<{}}  {}\n", p.name, param_w,
+                 fmt::format("{}", p.default_value), def_w, fmt::format("[{}, {}]", p.min, p.max),
+                 range_w, p.doc);
+    }
+  }
+  fmt::print("\nAliases (the paper's strategies, numbered as in \"Isolated Testing\"):\n");
+  for (const auto& [alias, spec] : agent::Aliases()) {
+    fmt::print("  {:<4}  {:<{}}  {}\n", alias, RoleOf(spec), role_w, spec);
+  }
+  fmt::print("  {:<4}  the paper's set: s1..s5 for --striker, g1..g3 for --goalie (the default)\n",
+             "all");
+  fmt::print(
+      "\nA SPEC is a name, NAME(PARAM=VALUE,...) or an alias, e.g. --striker "
+      "'imbbop(margin=0.5,steal=4)' s4 --goalie g1 'runout(at=30)'.\n");
+  std::fflush(stdout);
+}
+
+// --- validation ------------------------------------------------------------------------------
+
+// a word as a POSIX shell reads it back
+std::string ShellWord(const std::string& s) {
+  const bool plain = !s.empty() && std::all_of(s.begin(), s.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) != 0 ||
+           std::strchr("-_./=:,+@%", c) != nullptr;
+  });
+  if (plain) return s;
+  std::string out = "'";
+  for (char c : s) {
+    if (c == '\'') {
+      out += "'\\''";
+    } else {
+      out += c;
+    }
+  }
+  return out + "'";
+}
+
+// the command line that reproduces the study, every setting explicit
+std::string CanonicalCommand(const Plan& p, const std::string& conf) {
+  const experiment::StudyConfig& c = p.config;
+  std::string cmd = "imbbop breakaway --striker";
+  for (const agent::StrategySpec& s : c.strikers) cmd += " " + ShellWord(s.Label());
+  cmd += " --goalie";
+  for (const agent::StrategySpec& s : c.goalies) cmd += " " + ShellWord(s.Label());
+  cmd += conf.empty() ? " --profile " + ShellWord(p.meta.profile) : " --conf " + ShellWord(conf);
+  cmd += fmt::format(" --cycles {} --seed {} --threads {} --start-distance {} --trial-limit {}",
+                     c.cycles_per_pairing, c.seed, c.threads, c.setup.start_distance,
+                     c.setup.trial_cycle_limit);
+  if (!p.out.empty()) cmd += " --out " + ShellWord(p.out);
+  if (!p.rcg.empty())
+    cmd += fmt::format(" --rcg {} --rcg-cycles {}", ShellWord(p.rcg), p.rcg_cycles);
+  return cmd;
+}
+
+std::vector<agent::StrategySpec> ParseList(const char* opt, const std::vector<std::string>& items,
+                                           std::string_view role) {
+  std::vector<agent::StrategySpec> specs;
+  try {
+    specs = agent::ParseStrategyList(items, role);
+  } catch (const agent::StrategyError& e) {
+    throw InputError(fmt::format("{}: {}", opt, e.what()));
+  }
+  // labels name table rows, JSON cells and game log files: each must be unique
+  std::set<std::string> seen;
+  for (const agent::StrategySpec& s : specs) {
+    if (!seen.insert(s.Label()).second) {
+      throw InputError(fmt::format("{}: '{}' is given twice", opt, s.Label()));
+    }
+  }
+  return specs;
+}
+
+// the parameters; a server.conf's warnings are appended to warnings
+Params LoadParams(const BreakawayArgs& a, std::vector<std::string>& warnings) {
+  Params params;
+  if (a.conf.empty()) {
+    try {
+      params = Params::Profile(a.profile);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(fmt::format("--profile: {}", e.what()));
+    }
+    return params;
+  }
+  params = Params::Rcss19();
+  try {
+    io::ApplyConfFile(a.conf, params, warnings);
+    params.Validate();
+  } catch (const io::ConfError& e) {
+    throw InputError(fmt::format("--conf: {}", e.what()));
+  } catch (const std::invalid_argument& e) {
+    throw InputError(fmt::format("--conf {}: {}", a.conf, e.what()));
+  }
+  return params;
+}
+
+// Directories created for the output, removed again (when still empty) if the run does not
+// get to write into them.
+class CreatedDirs {
+ public:
+  CreatedDirs() = default;
+  CreatedDirs(const CreatedDirs&) = delete;
+  CreatedDirs& operator=(const CreatedDirs&) = delete;
+  ~CreatedDirs() {
+    if (keep_) return;
+    std::error_code ec;
+    for (auto it = dirs_.rbegin(); it != dirs_.rend(); ++it) fs::remove(*it, ec);
+  }
+  // creates dir and its missing parents; InputError naming opt if it cannot be written
+  void EnsureWritable(const char* opt, const std::string& dir) {
+    std::error_code ec;
+    // the missing ancestors, deepest first
+    std::vector<fs::path> missing;
+    for (fs::path p = fs::absolute(dir, ec); !p.empty() && !fs::exists(p, ec);
+         p = p.parent_path()) {
+      missing.push_back(p);
+      if (p == p.parent_path()) break;
+    }
+    fs::create_directories(dir, ec);
+    for (auto it = missing.rbegin(); it != missing.rend(); ++it) {
+      if (fs::is_directory(*it)) dirs_.push_back(*it);
+    }
+    if (ec) {
+      throw InputError(
+          fmt::format("{} {}: cannot create the directory: {}", opt, dir, ec.message()));
+    }
+    if (!fs::is_directory(dir, ec)) {
+      throw InputError(fmt::format("{} {}: not a directory", opt, dir));
+    }
+    // a probe file, so that a long run does not fail at its end
+    const std::string probe =
+        (fs::path(dir) / fmt::format(".imbbop-probe-{}", static_cast<long>(getpid()))).string();
+    std::FILE* f = std::fopen(probe.c_str(), "wb");
+    if (f == nullptr) {
+      throw InputError(
+          fmt::format("{} {}: cannot write in the directory: {}", opt, dir, std::strerror(errno)));
+    }
+    std::fclose(f);
+    fs::remove(probe, ec);
+  }
+  void Keep() { keep_ = true; }
+
+ private:
+  std::vector<fs::path> dirs_;
+  bool keep_ = false;
+};
+
+Plan Validate(const BreakawayArgs& a) {
+  Plan p;
+  if (a.cycles <= 0) throw InputError("--cycles must be > 0");
+  // a pairing's attempts are counted in int: at most one per cycle
+  if (a.cycles > std::numeric_limits<int>::max()) {
+    throw InputError(
+        fmt::format("--cycles must be <= {} per pairing", std::numeric_limits<int>::max()));
+  }
+  if (a.threads < 1) throw InputError("--threads must be >= 1");
+  if (!(a.start_distance > 5.0 && a.start_distance <= 50.0)) {
+    throw InputError(
+        fmt::format("--start-distance {} must be in (5, 50] (m from the goal)", a.start_distance));
+  }
+  if (a.trial_limit <= 0) throw InputError("--trial-limit must be > 0");
+  if (a.rcg_cycles <= 0) throw InputError("--rcg-cycles must be > 0");
+
+  std::uint64_t seed = 0;
+  const auto [end, ec] = std::from_chars(a.seed.data(), a.seed.data() + a.seed.size(), seed);
+  if (a.seed.empty() || ec != std::errc() || end != a.seed.data() + a.seed.size()) {
+    throw InputError(fmt::format("--seed '{}' must be a whole number in [0, {}]", a.seed,
+                                 std::numeric_limits<std::uint64_t>::max()));
+  }
+
+  experiment::StudyConfig& c = p.config;
+  c.strikers = ParseList("--striker", a.strikers, "striker");
+  c.goalies = ParseList("--goalie", a.goalies, "goalie");
+  c.params = LoadParams(a, p.warnings);
+  c.cycles_per_pairing = a.cycles;
+  c.seed = seed;
+  c.threads = a.threads;
+  c.setup.start_distance = a.start_distance;
+  c.setup.trial_cycle_limit = a.trial_limit;
+
+  p.meta.version = IMBBOP_VERSION;
+  p.meta.profile = a.conf.empty() ? a.profile : a.conf;
+  p.out = a.out;
+  p.rcg = a.rcg;
+  p.rcg_cycles = a.rcg_cycles;
+  p.meta.command = CanonicalCommand(p, a.conf);
+  return p;
+}
+
+// --- running ---------------------------------------------------------------------------------
+
+// One updating line on stderr (a terminal): \r, the text, blanks over what was longer.
+class ProgressLine {
+ public:
+  void Show(const std::string& text) {
+    const std::size_t pad = width_ > text.size() ? width_ - text.size() : 0;
+    fmt::print(stderr, "\r{}{:{}}", text, "", pad);
+    std::fflush(stderr);
+    width_ = std::max(width_, text.size());
+  }
+  void Clear() {
+    if (width_ == 0) return;
+    fmt::print(stderr, "\r{:{}}\r", "", width_);
+    std::fflush(stderr);
+    width_ = 0;
+  }
+
+ private:
+  std::size_t width_ = 0;
+};
+
+double Since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// "goals/attempts pct% [lo-hi]", its three parts
+struct CellText {
+  std::string frac, pct, ci;
+};
+
+CellText FormatCell(const experiment::PairingResult& r) {
+  const experiment::Interval w = experiment::Wilson(r.goals, r.attempts);
+  return {fmt::format("{}/{}", r.goals, r.attempts), fmt::format("{:.1f}%", 100.0 * r.goal_rate()),
+          fmt::format("[{:.1f}-{:.1f}]", 100.0 * w.lo, 100.0 * w.hi)};
+}
+
+void PrintTable(const experiment::StudyConfig& c, const experiment::StudyResult& r) {
+  const std::size_t ng = c.goalies.size();
+  std::vector<CellText> cells;
+  std::size_t fw = 0, pw = 0, cw = 0;
+  for (const experiment::PairingResult& cell : r.cells) {
+    cells.push_back(FormatCell(cell));
+    fw = std::max(fw, cells.back().frac.size());
+    pw = std::max(pw, cells.back().pct.size());
+    cw = std::max(cw, cells.back().ci.size());
+  }
+  const std::string corner = "striker \\ goalie";
+  std::size_t lw = corner.size();
+  for (const agent::StrategySpec& s : c.strikers) lw = std::max(lw, s.Label().size());
+  std::size_t colw = fw + 1 + pw + 1 + cw;
+  for (const agent::StrategySpec& g : c.goalies) colw = std::max(colw, g.Label().size());
+
+  std::string out = fmt::format("{:<{}}", corner, lw);
+  for (const agent::StrategySpec& g : c.goalies) out += fmt::format("  {:<{}}", g.Label(), colw);
+  while (!out.empty() && out.back() == ' ') out.pop_back();
+  out += '\n';
+  for (std::size_t i = 0; i < c.strikers.size(); ++i) {
+    std::string line = fmt::format("{:<{}}", c.strikers[i].Label(), lw);
+    for (std::size_t j = 0; j < ng; ++j) {
+      const CellText& t = cells[i * ng + j];
+      const std::string cell = fmt::format("{:>{}} {:>{}} {:<{}}", t.frac, fw, t.pct, pw, t.ci, cw);
+      line += fmt::format("  {:<{}}", cell, colw);
+    }
+    while (!line.empty() && line.back() == ' ') line.pop_back();
+    out += line + '\n';
+  }
+  fmt::print("{}", out);
+
+  // what the aliases stand for
+  std::string legend;
+  const auto add = [&](const std::vector<agent::StrategySpec>& specs) {
+    for (const agent::StrategySpec& s : specs) {
+      if (s.alias.empty()) continue;
+      legend += fmt::format("{}{} = {}", legend.empty() ? "" : ", ", s.alias, s.ToString());
+    }
+  };
+  add(c.strikers);
+  add(c.goalies);
+  if (!legend.empty()) fmt::print("({})\n", legend);
+  fmt::print("cells: goals/attempts, goal rate, Wilson 95% interval (%)\n");
+}
+
+class RcgObserver : public experiment::CycleObserver {
+ public:
+  explicit RcgObserver(io::RcgWriter& writer) : writer_(writer) {}
+  void OnCycle(const World& world) override { writer_.Write(world); }
+
+ private:
+  io::RcgWriter& writer_;
+};
+
+// a label as part of a file name: characters other than alnum, '-', '_', '=', '.' become '_'
+std::string FileWord(const std::string& label) {
+  std::string out = label;
+  for (char& ch : out) {
+    const bool ok = std::isalnum(static_cast<unsigned char>(ch)) != 0 || ch == '-' || ch == '_' ||
+                    ch == '=' || ch == '.';
+    if (!ok) ch = '_';
+  }
+  return out;
+}
+
+// cycles per game log: the first shard's, at most --rcg-cycles
+std::int64_t RcgBudget(const Plan& p) {
+  const experiment::StudyConfig& c = p.config;
+  return std::min(
+      {c.cycles_per_pairing, std::max<std::int64_t>(1, c.setup.shard_cycles), p.rcg_cycles});
+}
+
+// Re-runs each pairing's first shard (the seed RunStudy gives it) for RcgBudget cycles with
+// every cycle written to DIR/STRIKER-vs-GOALIE.rcg; the paths written.
+std::vector<std::string> WriteGameLogs(const Plan& p, bool progress) {
+  const experiment::StudyConfig& c = p.config;
+  const std::size_t ng = c.goalies.size();
+  const std::size_t cells = c.strikers.size() * ng;
+  const std::int64_t budget = RcgBudget(p);
+  std::vector<std::string> paths(cells);
+  for (std::size_t i = 0; i < cells; ++i) {
+    paths[i] = (fs::path(p.rcg) / (FileWord(c.strikers[i / ng].Label()) + "-vs-" +
+                                   FileWord(c.goalies[i % ng].Label()) + ".rcg"))
+                   .string();
+  }
+  std::atomic<std::size_t> next{0};
+  std::atomic<std::size_t> done{0};
+  std::atomic<bool> failed{false};
+  std::mutex error_mutex;
+  std::exception_ptr error;  // the first failure
+  auto worker = [&] {
+    for (;;) {
+      const std::size_t i = next.fetch_add(1);
+      if (i >= cells) return;
+      try {
+        io::RcgWriter writer(paths[i], c.params, "Striker", "Goalie");
+        RcgObserver observer(writer);
+        experiment::RunPairing(c.params, c.strikers[i / ng], c.goalies[i % ng], budget,
+                               experiment::ShardSeed(c.seed, i, 0), c.setup, &observer);
+        writer.Close();
+      } catch (...) {
+        const std::lock_guard<std::mutex> lock(error_mutex);
+        if (!error) error = std::current_exception();
+        failed = true;
+        next = cells;  // stop the others
+      }
+      ++done;
+    }
+  };
+  const int threads = std::max(1, std::min(c.threads, static_cast<int>(cells)));
+  std::vector<std::thread> pool;
+  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+  if (progress) {
+    ProgressLine line;
+    std::thread main_worker(worker);
+    while (done.load() < cells && !failed.load()) {
+      line.Show(fmt::format("breakaway: game logs {}/{}", done.load(), cells));
+      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    }
+    main_worker.join();
+    for (std::thread& t : pool) t.join();
+    line.Clear();
+  } else {
+    worker();
+    for (std::thread& t : pool) t.join();
+  }
+  if (error) {
+    // the logs already written stay; none is half-written (RcgWriter's .tmp is removed)
+    try {
+      std::rethrow_exception(error);
+    } catch (const std::exception& e) {
+      throw InputError(fmt::format("--rcg: {}", e.what()));
+    }
+  }
+  return paths;
+}
+
+void RunBreakaway(const BreakawayArgs& a) {
+  if (a.list) {
+    PrintList();
+    return;
+  }
+  Plan p = Validate(a);
+  CreatedDirs created;
+  if (!p.out.empty()) created.EnsureWritable("--out", p.out);
+  if (!p.rcg.empty()) created.EnsureWritable("--rcg", p.rcg);
+  created.Keep();
+  for (const std::string& w : p.warnings) fmt::print(stderr, "imbbop: warning: {}\n", w);
+
+  experiment::StudyConfig& c = p.config;
+  const std::size_t pairings = c.strikers.size() * c.goalies.size();
+  fmt::print(
+      "breakaway: seed {}, {}, {} striker{} x {} goalie{}, {} cycles per pairing, {} "
+      "thread{}\n",
+      c.seed, a.conf.empty() ? "profile " + p.meta.profile : "conf " + a.conf + " (over rcss19)",
+      c.strikers.size(), c.strikers.size() == 1 ? "" : "s", c.goalies.size(),
+      c.goalies.size() == 1 ? "" : "s", c.cycles_per_pairing, c.threads, c.threads == 1 ? "" : "s");
+  std::fflush(stdout);
+
+  const bool tty = isatty(STDERR_FILENO) != 0;
+  ProgressLine line;
+  const auto t0 = std::chrono::steady_clock::now();
+  if (tty) {
+    c.progress = [&line, t0](std::int64_t done, std::int64_t total) {
+      const double pct =
+          total > 0 ? 100.0 * static_cast<double>(done) / static_cast<double>(total) : 100.0;
+      line.Show(
+          fmt::format("breakaway: {:.0f}% ({}/{} cycles), {:.1f} s", pct, done, total, Since(t0)));
+    };
+  }
+  const experiment::StudyResult r = experiment::RunStudy(c);
+  c.progress = nullptr;
+  line.Clear();
+
+  // the files first: a reader that stops reading stdout early does not lose them
+  std::string json, csv;
+  if (!p.out.empty()) {
+    json = (fs::path(p.out) / "breakaway.json").string();
+    csv = (fs::path(p.out) / "breakaway.csv").string();
+    try {
+      experiment::WriteFileAtomic(json, experiment::StudyJson(c, r, p.meta));
+      experiment::WriteFileAtomic(csv, experiment::StudyCsv(r));
+    } catch (const std::runtime_error& e) {
+      throw InputError(fmt::format("--out: {}", e.what()));
+    }
+  }
+
+  PrintTable(c, r);
+  std::int64_t simulated = 0;
+  for (const experiment::PairingResult& cell : r.cells) simulated += cell.cycles;
+  fmt::print("{} pairing{}, {} cycles in {:.2f} s: {:.0f} cycles/s\n", pairings,
+             pairings == 1 ? "" : "s", simulated, r.seconds,
+             r.seconds > 0.0 ? static_cast<double>(simulated) / r.seconds : 0.0);
+  if (!p.out.empty()) fmt::print("wrote {} and {}\n", json, csv);
+  std::fflush(stdout);
+
+  if (!p.rcg.empty()) {
+    const std::vector<std::string> logs = WriteGameLogs(p, tty);
+    fmt::print("wrote {} game log{} (the first {} cycles of each pairing) to {}\n", logs.size(),
+               logs.size() == 1 ? "" : "s", RcgBudget(p), p.rcg);
+    std::fflush(stdout);
+  }
+}
+
+}  // namespace
+
+void AddBreakaway(CLI::App& app) {
+  auto a = std::make_shared<BreakawayArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "breakaway",
+      "The paper's isolated breakaway test (Stone, Riley & Veloso 2000, \"Isolated Testing\",\n"
+      "Figure 2): a striker and the ball start --start-distance m from the goal, the goalie\n"
+      "beside the goal; trials follow each other for --cycles simulator cycles per pairing of\n"
+      "every --striker with every --goalie. Prints goals/attempts per pairing with the goal\n"
+      "rate and its Wilson 95% interval. The results depend only on the options and --seed,\n"
+      "never on --threads. See --list for the strategies and their parameters.");
+  sub->add_option("--striker", a->strikers,
+                  "Striker strategies: names, aliases s1..s5, NAME(PARAM=VALUE,...) or all")
+      ->type_name("SPEC")
+      ->delimiter('\0')  // "imbbop(margin=1,steal=6)" is one strategy
+      ->expected(1, CLI::detail::expected_max_vector_size)
+      ->default_str("all");
+  sub->add_option("--goalie", a->goalies,
+                  "Goalie strategies: names, aliases g1..g3, NAME(PARAM=VALUE,...) or all")
+      ->type_name("SPEC")
+      ->delimiter('\0')
+      ->expected(1, CLI::detail::expected_max_vector_size)
+      ->default_str("all");
+  CLI::Option* profile =
+      sub->add_option("--profile", a->profile,
+                      "Parameter profile: era1999 (the paper's rcssserver) or rcss19")
+          ->type_name("NAME")
+          ->capture_default_str();
+  CLI::Option* conf =
+      sub->add_option("--conf", a->conf, "A server.conf applied over the rcss19 defaults")
+          ->type_name("FILE");
+  profile->excludes(conf);
+  sub->add_option("--cycles", a->cycles, "Simulator cycles per pairing (the paper: 10000)")
+      ->type_name("N")
+      ->capture_default_str();
+  sub->add_option("--seed", a->seed, "Random seed of the study")
+      ->type_name("S")
+      ->capture_default_str();
+  sub->add_option("--threads", a->threads, "Worker threads (default: the hardware's)")
+      ->type_name("T");
+  sub->add_option("--start-distance", a->start_distance,
+                  "m from the goal where each trial starts, in (5, 50]")
+      ->type_name("M")
+      ->capture_default_str();
+  sub->add_option("--trial-limit", a->trial_limit, "Cycles after which a trial is a timeout")
+      ->type_name("N")
+      ->capture_default_str();
+  sub->add_flag("--list", a->list,
+                "List the strategies, their parameters and the aliases, and exit");
+  sub->add_option("--out", a->out, "Write DIR/breakaway.json and DIR/breakaway.csv")
+      ->type_name("DIR");
+  CLI::Option* rcg =
+      sub->add_option("--rcg", a->rcg,
+                      "Write game logs (rcssserver .rcg) DIR/STRIKER-vs-GOALIE.rcg of "
+                      "each pairing's first cycles")
+          ->type_name("DIR");
+  sub->add_option("--rcg-cycles", a->rcg_cycles, "At most this many cycles per game log")
+      ->type_name("N")
+      ->capture_default_str()
+      ->needs(rcg);
+  sub->callback([a] { RunBreakaway(*a); });
+}
+
+}  // namespace imbbop::cli
