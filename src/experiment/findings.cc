@@ -45,7 +45,7 @@ std::string Pct(double r) {
 
 std::string Pv(double p) {
   char buf[32];
-  if (p < 1e-300) return "< 1e-300";
+  if (p < 1e-300) return "<1e-300";
   if (p < 1e-4) {
     std::snprintf(buf, sizeof buf, "%.1e", p);
   } else {

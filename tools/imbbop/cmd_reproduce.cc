@@ -58,7 +58,9 @@ std::string Table(const Study& s, bool markdown) {
     for (std::size_t j = 0; j < ng; ++j) out += "---|";
     out += "\n";
     for (std::size_t i = 0; i < cfg.strikers.size(); ++i) {
-      out += fmt::format("| {} `{}` |", cfg.strikers[i].Label(), cfg.strikers[i].ToString());
+      const auto& st = cfg.strikers[i];
+      out += st.Label() == st.ToString() ? fmt::format("| `{}` |", st.ToString())
+                                         : fmt::format("| {} `{}` |", st.Label(), st.ToString());
       for (std::size_t j = 0; j < ng; ++j)
         out += fmt::format(" {} |", Cell(s.result.cells[i * ng + j]));
       out += "\n";
@@ -340,6 +342,8 @@ void AddReproduce(CLI::App& app) {
       md += "\n";
     }
     md += "\n";
+    std::string sweep_verdict;
+    std::vector<std::size_t> best_of;
     if (sw) {
       md += fmt::format(
           "### Which distance threshold is best depends on the goalie?\n\n"
@@ -357,10 +361,84 @@ void AddReproduce(CLI::App& app) {
         md += fmt::format("- against {} the best threshold is {} ({:.1f}%)\n",
                           sw->config.goalies[gi].Label(), sw->config.strikers[best].ToString(),
                           100.0 * sw->result.cells[best * ng + gi].goal_rate());
+        best_of.push_back(best);
       }
-      md += "\n";
+      // is the best threshold at one goalie significantly worse than another's best there, and
+      // the other way round? (Fisher exact tests, Holm-adjusted over all such pairs)
+      std::vector<double> ps;
+      std::vector<std::string> lines;
+      for (std::size_t a = 0; a < ng; ++a) {
+        for (std::size_t b = 0; b < ng; ++b) {
+          if (a == b || best_of[a] == best_of[b]) continue;
+          const auto& x = sw->result.cells[best_of[a] * ng + a];
+          const auto& y = sw->result.cells[best_of[b] * ng + a];
+          ps.push_back(experiment::FisherExactTwoSided(x.goals, x.attempts, y.goals, y.attempts));
+          lines.push_back(
+              fmt::format("at {}: {} {:.1f}% vs {} {:.1f}%", sw->config.goalies[a].Label(),
+                          sw->config.strikers[best_of[a]].ToString(), 100.0 * x.goal_rate(),
+                          sw->config.strikers[best_of[b]].ToString(), 100.0 * y.goal_rate()));
+        }
+      }
+      const auto adj = experiment::HolmAdjust(ps);
+      bool all_sig = !ps.empty();
+      for (std::size_t k = 0; k < adj.size(); ++k) {
+        all_sig = all_sig && adj[k] < 0.05;
+        md += adj[k] < 1e-300 ? fmt::format("  - {} (Holm p <1e-300)\n", lines[k])
+                              : fmt::format("  - {} (Holm p = {:.3g})\n", lines[k], adj[k]);
+      }
+      sweep_verdict = ps.empty() ? "contradicted (one threshold is best against every goalie)"
+                      : all_sig  ? "supported (the best threshold differs between goalies, and "
+                                   "each goalie's best beats the others' best there)"
+                                 : "not significant";
+      md += fmt::format("\nFinding 3 tested on the sweep: **{}**.\n\n", sweep_verdict);
     }
     md += "## What differs from the paper\n\n";
+    {
+      // where the data disagree with the paper, say where
+      const Study& p = studies[primary];
+      const std::size_t ng = p.config.goalies.size();
+      for (std::size_t gi = 0; gi < ng; ++gi) {
+        double top = 0.0;
+        for (std::size_t si = 0; si < p.config.strikers.size(); ++si) {
+          top = std::max(top, p.result.cells[si * ng + gi].goal_rate());
+        }
+        if (top < 0.25) {
+          md += fmt::format(
+              "- On {} no striker scores more than {:.1f}% against {} ({}): this "
+              "goalie wins most breakaways here whatever the striker does, so the "
+              "strategies differ little there.\n",
+              p.profile, 100.0 * top, p.config.goalies[gi].Label(),
+              p.config.goalies[gi].ToString());
+        }
+      }
+      for (const auto& f : findings[primary]) {
+        if (f.verdict != experiment::Verdict::kContradicted) continue;
+        md += fmt::format("- The paper's claim \"{}\" does not hold here:", f.claim);
+        for (const auto& e : f.evidence) {
+          if (e.find(" ~ ") == std::string::npos &&
+              ((f.claim.find("strategy 1") != std::string::npos &&
+                e.find("s1") != std::string::npos && e.find(" < ") != std::string::npos) ||
+               f.claim.find("strategy 1") == std::string::npos)) {
+            md += fmt::format(" {};", e);
+          }
+        }
+        md += "\n";
+      }
+      if (p.config.params.catchable_area_l > 1.5) {
+        md += fmt::format(
+            "- On {} the goalie catches within {:g} m (catchable_area_l) and one "
+            "kick gives the ball at most {:g} m/cycle: a goalie that runs out "
+            "meets the striker with a large catch area against slow shots.\n",
+            p.profile, p.config.params.catchable_area_l,
+            std::min(p.config.params.kick_power_rate * p.config.params.maxpower,
+                     p.config.params.ball_accel_max));
+      }
+      const auto [lo, hi] = AttemptRange(p);
+      md += fmt::format(
+          "- Attempts per 10,000 cycles are {} to {} here against the paper's 95 to "
+          "215: our trials end sooner (quicker catches and shots).\n",
+          lo, hi);
+    }
     md +=
         "- The agents are this project's implementations of the behaviours the paper describes "
         "(its text, not CMUnited-99's code, which is not public for the goalie model and the "
