@@ -35,8 +35,7 @@ int Belief::NearestOpponent(Vec2 q) const {
   return nearest;
 }
 
-Belief ExactBelief(const World& w, int self) {
-  Belief b;
+void UpdateExactBelief(const World& w, int self, Belief& b) {
   b.self = self;
   b.time = w.time;
   b.play_mode = w.play_mode;
@@ -45,18 +44,25 @@ Belief ExactBelief(const World& w, int self) {
     const Player& p = w.players[s];
     PlayerBelief& q = b.players[s];
     q.known = p.enabled;
+    if (!p.enabled) continue;
     q.side = p.side;
     q.unum = p.unum;
     q.goalie = p.goalie;
     q.pos = p.pos;
     q.vel = p.vel;
     q.body = p.body;
+    q.unseen_cycles = 0;
   }
   const Player& me = w.players[self];
   b.stamina = me.stamina;
   b.effort = me.effort;
   b.catch_ban = me.catch_ban;
   b.holding_ball = w.ball_catcher == self;
+}
+
+Belief ExactBelief(const World& w, int self) {
+  Belief b;
+  UpdateExactBelief(w, self, b);
   return b;
 }
 

@@ -62,10 +62,11 @@ PairingResult RunPairing(const Params& params, const agent::StrategySpec& strike
   const auto goalie = agent::MakeAgent(params, goalie_spec);
   StartTrial(params, setup, w);
   Commands cmds{};
+  agent::Belief bs, bg;  // kept across cycles: only what changes is updated
   int trial_cycles = 0;
   for (std::int64_t c = 0; c < budget; ++c) {
-    const agent::Belief bs = agent::ExactBelief(w, kStriker);
-    const agent::Belief bg = agent::ExactBelief(w, kGoalie);
+    agent::UpdateExactBelief(w, kStriker, bs);
+    agent::UpdateExactBelief(w, kGoalie, bg);
     cmds[kStriker] = striker->Act(params, bs);
     cmds[kGoalie] = goalie->Act(params, bg);
     const Events ev = Step(params, w, cmds);

@@ -84,7 +84,7 @@ KickPlan IdealShot(const Params& params) {
   };
   double x[4] = {0, 0, 0, 0};
   double best_s = 0.0;
-  constexpr int kR = 6, kA = 18, kP = 5;
+  constexpr int kR = 4, kA = 12, kP = 4;
   for (int ir = 0; ir < kR; ++ir) {
     for (int ia = 0; ia < kA; ++ia) {
       for (int ip = 1; ip <= kP; ++ip) {
@@ -102,7 +102,7 @@ KickPlan IdealShot(const Params& params) {
     }
   }
   double step[4] = {0.5 / kR, kPi / kA, 0.5 / kP, kPi / kA};
-  for (int level = 0; level < 6 && best_s > 0.0; ++level) {
+  for (int level = 0; level < 8 && best_s > 0.0; ++level) {
     const double base[4] = {x[0], x[1], x[2], x[3]};
     for (int d0 = -1; d0 <= 1; ++d0) {
       for (int d1 = -1; d1 <= 1; ++d1) {

@@ -58,4 +58,8 @@ struct Belief {
 // The exact belief of the player in slot self: the full state, as fullstate gives it.
 Belief ExactBelief(const World& world, int self);
 
+// Makes b the exact belief of slot self, touching only what changes from cycle to cycle (the
+// fast form for a simulation loop that keeps one Belief per agent).
+void UpdateExactBelief(const World& world, int self, Belief& b);
+
 }  // namespace imbbop::agent
