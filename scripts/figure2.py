@@ -21,7 +21,7 @@ def main():
         import matplotlib.pyplot as plt
     except ImportError:
         sys.stderr.write("figure2.py: matplotlib is missing (Debian: python3-matplotlib)\n")
-        return 2
+        return 3
     with open(sys.argv[1]) as f:
         data = json.load(f)
     studies = data["studies"]

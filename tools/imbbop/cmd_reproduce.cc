@@ -279,9 +279,9 @@ void AddReproduce(CLI::App& app) {
     }
     // the figure
     std::string py_error;
-    const bool figure =
-        RunPython(kFigure2Script,
-                  {(dir / "reproduce.json").string(), (dir / "figure2.png").string()}, &py_error);
+    const bool figure = RunPython(
+        kFigure2Script, {(dir / "reproduce.json").string(), (dir / "figure2.png").string()}, "",
+        &py_error);
 
     // report.md
     std::string md;

@@ -38,6 +38,7 @@
 #include "imbbop/model/steal.h"
 #include "imbbop/sim/params.h"
 #include "imbbop/sim/play_mode.h"
+#include "python.h"
 #include "svg.h"
 
 namespace imbbop::cli {
@@ -803,29 +804,6 @@ svg::Drawing Draw(const Situation& s, const Outcome& o) {
   return d;
 }
 
-// a file name quoted for /bin/sh
-std::string ShellQuote(const std::string& s) {
-  std::string out = "'";
-  for (char c : s) {
-    if (c == '\'') {
-      out += "'\\''";
-    } else {
-      out += c;
-    }
-  }
-  return out + "'";
-}
-
-// a fresh empty temporary file; its path
-std::string TempFile(const char* stem) {
-  std::string tmpl = (std::filesystem::temp_directory_path() / stem).string() + "-XXXXXX";
-  const int fd = mkstemp(tmpl.data());
-  if (fd < 0)
-    throw InputError(fmt::format("cannot create a temporary file: {}", std::strerror(errno)));
-  close(fd);
-  return tmpl;
-}
-
 void WriteText(const std::string& path, std::string_view text, const std::string& shown) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   if (!out) {
@@ -846,73 +824,17 @@ void Publish(const std::string& tmp, const std::string& path) {
   }
 }
 
-// the last line of a small text file (python's complaint)
-std::string LastLine(const std::string& path) {
-  std::ifstream in(path);
-  std::string line, last;
-  while (std::getline(in, line)) {
-    if (!Trim(line).empty()) last = line;
-  }
-  return last;
-}
-
-// draws d into the PNG file tmp with python3 + matplotlib
+// draws d into the PNG file tmp with python3 + matplotlib (the geometry as JSON on stdin)
 void RenderPng(const svg::Drawing& d, const std::string& tmp, const std::string& shown) {
   nlohmann::json data = d.ToJson();
   data["out"] = tmp;
-  const std::string input = data.dump();
-  const std::string script = TempFile("imbbop-shot-py");
-  const std::string err = TempFile("imbbop-shot-err");
-  struct Cleanup {
-    std::vector<std::string> files;
-    ~Cleanup() {
-      std::error_code ec;
-      for (const std::string& f : files) std::filesystem::remove(f, ec);
-    }
-  } cleanup{{script, err}};
-  WriteText(script, svg::MatplotlibScript(), shown);
-
-  // IMBBOP_PYTHON picks the interpreter; else the system python3 (where python3-matplotlib
-  // lives), then whatever python3 is first on PATH
-  std::vector<std::string> pythons;
-  if (const char* env = std::getenv("IMBBOP_PYTHON"); env != nullptr && *env != '\0') {
-    pythons.emplace_back(env);
-  } else {
-    pythons = {"/usr/bin/python3", "python3"};
-  }
-  bool found_python = false;
-  std::string tried;
-  for (const std::string& py : pythons) {
-    if (!tried.empty()) tried += ", ";
-    tried += py;
-    const std::string cmd =
-        fmt::format("{} {} >/dev/null 2>{}", ShellQuote(py), ShellQuote(script), ShellQuote(err));
-    std::fflush(stdout);
-    FILE* pipe = popen(cmd.c_str(), "w");
-    if (pipe == nullptr) continue;
-    // a python that exits before reading must not kill us with SIGPIPE
-    void (*old)(int) = std::signal(SIGPIPE, SIG_IGN);
-    std::fwrite(input.data(), 1, input.size(), pipe);
-    const int status = pclose(pipe);
-    std::signal(SIGPIPE, old);
-    const int rc = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    if (rc == 0) return;
-    if (rc == 127 || rc == 126) continue;  // no such interpreter
-    found_python = true;
-    if (rc == 3) continue;  // no matplotlib there
+  std::string error;
+  if (!RunPython(svg::MatplotlibScript(), {}, data.dump(), &error)) {
     throw InputError(
-        fmt::format("--picture '{}': {} failed to draw the PNG: {}", shown, py, LastLine(err)));
+        fmt::format("--picture '{}': a PNG needs python3 with matplotlib: {} (or "
+                    "write .svg)",
+                    shown, error));
   }
-  if (found_python) {
-    throw InputError(
-        fmt::format("--picture '{}': a PNG needs matplotlib, which {} cannot import (install "
-                    "python3-matplotlib, see scripts/setup.sh, or write .svg)",
-                    shown, tried));
-  }
-  throw InputError(fmt::format(
-      "--picture '{}': a PNG needs python3 with matplotlib, and no python3 was found (tried {}; "
-      "or write .svg)",
-      shown, tried));
 }
 
 // writes the picture to path.tmp, then renames it to path

@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -28,18 +29,20 @@ std::string Quote(const std::string& s) {
   return q;
 }
 
+// the last non-empty line of a small text file (python's complaint)
 std::string LastLine(const std::string& path) {
   std::ifstream in(path);
   std::string line, last;
   while (std::getline(in, line)) {
-    if (!line.empty()) last = line;
+    if (line.find_first_not_of(" \t\r") != std::string::npos) last = line;
   }
   return last;
 }
 
 }  // namespace
 
-bool RunPython(std::string_view script, const std::vector<std::string>& args, std::string* error) {
+bool RunPython(std::string_view script, const std::vector<std::string>& args,
+               std::string_view input, std::string* error) {
   namespace fs = std::filesystem;
   std::string name("imbbop-py-");
   name.append(std::to_string(::getpid()));
@@ -63,9 +66,11 @@ bool RunPython(std::string_view script, const std::vector<std::string>& args, st
     pythons = {"/usr/bin/python3", "python3"};
   }
   bool ok = false;
-  std::string why = "no python3 found (tried /usr/bin/python3 and python3 on PATH)";
+  std::string tried;
+  std::string why;
   for (const std::string& interp : pythons) {
-    if (interp.find('/') != std::string::npos && !fs::exists(interp)) continue;
+    if (!tried.empty()) tried.append(", ");
+    tried.append(interp);
     std::string cmd = Quote(interp);
     cmd.push_back(' ');
     cmd.append(Quote(py.string()));
@@ -73,21 +78,36 @@ bool RunPython(std::string_view script, const std::vector<std::string>& args, st
       cmd.push_back(' ');
       cmd.append(Quote(a));
     }
-    cmd.append(" </dev/null >/dev/null 2>");
+    cmd.append(" >/dev/null 2>");
     cmd.append(Quote(err.string()));
-    const int rc = std::system(cmd.c_str());
-    if (rc != -1 && WIFEXITED(rc) && WEXITSTATUS(rc) == 0) {
+    std::fflush(stdout);
+    FILE* pipe = ::popen(cmd.c_str(), "w");
+    if (pipe == nullptr) continue;
+    // a python that exits before reading must not kill us with SIGPIPE
+    void (*old)(int) = std::signal(SIGPIPE, SIG_IGN);
+    if (!input.empty()) std::fwrite(input.data(), 1, input.size(), pipe);
+    const int status = ::pclose(pipe);
+    std::signal(SIGPIPE, old);
+    const int rc = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    if (rc == 0) {
       ok = true;
       break;
     }
-    const std::string last = LastLine(err.string());
+    if (rc == 126 || rc == 127) continue;  // no such interpreter
+    if (rc == kPythonNoMatplotlib) {
+      why = "matplotlib cannot be imported by " + tried +
+            " (install Debian's python3-matplotlib, see scripts/setup.sh)";
+      continue;
+    }
     why = interp;
-    why.append(": ");
-    why.append(last.empty() ? std::string("failed") : last);
-    if (rc != -1 && WIFEXITED(rc) && WEXITSTATUS(rc) == 127) continue;  // not found: next
+    why.append(" failed: ");
+    why.append(LastLine(err.string()));
+    break;
   }
   fs::remove_all(dir, ec);
-  if (!ok) *error = why;
+  if (!ok) {
+    *error = why.empty() ? "no python3 was found (tried " + tried + ")" : why;
+  }
   return ok;
 }
 
