@@ -26,9 +26,7 @@ void PlacePlayersInField(World& world);
 // --- referee hooks (referee.cc) ---
 void RefereeBallTouched(const Params& params, World& world, int slot);
 void RefereeKickTaken(const Params& params, World& world, int slot, Events* events);
-void RefereeFailedKick(const Params& params, World& world, int slot);
 void RefereeBallCaught(const Params& params, World& world, int slot, Events* events);
-void RefereePlayerMoved(const Params& params, World& world, int slot);
 // After the objects moved in a step.
 void RefereeAnalyse(const Params& params, World& world, Events& events);
 

@@ -417,8 +417,6 @@ void RefereeKickTaken(const Params& params, World& w, int slot, Events*) {
   }
 }
 
-void RefereeFailedKick(const Params&, World&, int) {}
-
 void RefereeBallCaught(const Params& params, World& w, int slot, Events* events) {
   if (events != nullptr) events->caught = true;
   Collisions(params, w);
@@ -447,8 +445,6 @@ void RefereeBallCaught(const Params& params, World& w, int slot, Events* events)
     w.ball_catcher = slot;
   }
 }
-
-void RefereePlayerMoved(const Params&, World&, int) {}
 
 void RefereeAnalyse(const Params& params, World& w, Events& ev) {
   RefereeState& r = w.referee;

@@ -467,10 +467,7 @@ bool ApplyBody(const Params& params, World& w, int slot, const BodyCommand& cmd,
       const double power = Clamp(cmd.a, params.minpower, params.maxpower);
       const double dir = Clamp(cmd.b, params.minmoment, params.maxmoment);
       if (KicksIgnored(w.play_mode)) return true;
-      if (!Kickable(params, w, slot)) {
-        detail::RefereeFailedKick(params, w, slot);
-        return true;
-      }
+      if (!Kickable(params, w, slot)) return true;  // a miss (offside's referee would see it)
       const Vec2 rpos = w.ball.pos - p.pos;
       const double dir_diff = std::fabs(NormalizeRad(rpos.th() - Deg2Rad(p.body)));
       const double dist_ball = rpos.r() - params.player_size - params.ball_size;
@@ -532,7 +529,6 @@ bool ApplyBody(const Params& params, World& w, int slot, const BodyCommand& cmd,
       if (w.play_mode == PlayMode::kBeforeKickOff || w.play_mode == PlayMode::kAfterGoalLeft ||
           w.play_mode == PlayMode::kAfterGoalRight) {
         p.pos = target;
-        detail::RefereePlayerMoved(params, w, slot);
         detail::Collisions(params, w);
       } else if ((w.play_mode == PlayMode::kFreeKickLeft ||
                   w.play_mode == PlayMode::kFreeKickRight) &&
