@@ -25,6 +25,9 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(imbbop_options INTERFACE)
 target_compile_options(imbbop_options INTERFACE
   -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion
+  # GCC 12 reports std::string concatenations as overlapping memcpy (a false positive, GCC bug
+  # 105651), notably under the sanitizers
+  $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>
   # determinism: no fused multiply-add, so every machine computes the same bits
   -ffp-contract=off
   $<$<BOOL:${IMBBOP_WERROR}>:-Werror>

@@ -109,12 +109,15 @@ BodyCommand KickToward(const Params& params, const PlayerBelief& me, const BallB
   return KickFor(params, me, ball.pos, u * s - ball.vel);
 }
 
-BodyCommand ShootAt(const Params& params, const Belief& b, Vec2 target, bool* final_kick) {
+BodyCommand ShootAt(const Params& params, const Belief& b, Vec2 target, bool* final_kick,
+                    bool allow_setup) {
   const PlayerBelief& me = b.me();
   const Vec2 u = (target - b.ball.pos).with_length(1.0);
   const double s1 = model::OneKickSpeed(params, me.pos, me.body, b.ball.pos, b.ball.vel, u);
   *final_kick = true;
-  if (s1 >= params.ball_speed_max - 0.05) return KickToward(params, me, b.ball, target, s1);
+  if (!allow_setup || s1 >= params.ball_speed_max - 0.05) {
+    return KickToward(params, me, b.ball, target, s1);
+  }
   // a first kick that leaves the ball in front of the player, still kickable, moving along the
   // shot; the player drifts by its velocity meanwhile
   const double max_a1 = model::MaxKickAccel(params, me.pos, me.body, b.ball.pos);

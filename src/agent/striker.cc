@@ -41,8 +41,8 @@ PlayerCommands Striker::Act(const Params& params, const Belief& b) {
   if (shooting_) {
     if (kickable) {
       bool final_kick = true;
-      out.body = ShootAt(params, b, target_, &final_kick);
-      if (final_kick) shooting_ = false;
+      out.body = ShootAt(params, b, target_, &final_kick, /*allow_setup=*/false);
+      shooting_ = false;
       return out;
     }
     shooting_ = false;

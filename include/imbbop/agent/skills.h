@@ -34,10 +34,12 @@ BodyCommand Intercept(const Params& params, const Belief& b, double reach);
 BodyCommand KickToward(const Params& params, const PlayerBelief& me, const BallBelief& ball,
                        Vec2 target, double speed, double* achieved = nullptr);
 
-// The hardest shot at target: one kick when that is (nearly) as fast as two, else a first kick
-// that puts the ball where the second can be harder (final receives which). Precondition:
-// the ball is kickable.
-BodyCommand ShootAt(const Params& params, const Belief& b, Vec2 target, bool* final_kick);
+// The hardest shot at target: one kick when that is (nearly) as fast as two, else (when
+// allow_setup) a first kick that puts the ball where the second can be harder (final receives
+// which). A shot takes at most one set-up kick: call with allow_setup false after one.
+// Precondition: the ball is kickable.
+BodyCommand ShootAt(const Params& params, const Belief& b, Vec2 target, bool* final_kick,
+                    bool allow_setup = true);
 
 // Dribble toward target: when the ball is kickable, a short kick ahead (speed m/cycle), turned
 // up to 20 deg away from the nearest opponent when it is near the line; else run onto the ball.
