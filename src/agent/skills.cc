@@ -73,6 +73,7 @@ Interception PredictInterception(const Params& params, const PlayerBelief& me,
       continue;
     }
     const double dist = to.r() - reach;
+    if (dist <= 0.0) return {true, k, p};  // already within reach
     const double turn = NormalizeDeg(to.th_deg() - me.body);
     const double v0 = std::max(0.0, me.vel.dot(to.with_length(1.0)));
     const double need = model::MinSteps(model::Bound::kDynamics, m, dist, turn, v0, k + 1);
@@ -204,6 +205,10 @@ BodyCommand CatchIfPossible(const Params& params, const Belief& b) {
     return {};
   }
   const Vec2 rel = ball - me.pos;
+  // beyond the rectangle's far corner no catch direction can reach it (no trigonometry)
+  const double far2 = params.catchable_area_l * params.catchable_area_l +
+                      0.25 * params.catchable_area_w * params.catchable_area_w;
+  if (rel.r2() > far2) return {};
   const double dir = std::clamp(NormalizeDeg(rel.th_deg() - me.body), params.min_catch_angle,
                                 params.max_catch_angle);
   const Vec2 local = rel.rotated(-Deg2Rad(me.body + dir));
