@@ -305,29 +305,40 @@ void CollisionPos(Rng& rng, Vec2 apos, double asize, Vec2 bpos, double bsize, Ve
 
 void Collisions(const Params& params, World& w) {
   // accumulated collision positions (MPObject::collide / moveToCollisionPos)
+  // trivially constructible, so that only the enabled slots' entries are ever written
   struct Acc {
-    Vec2 sum;
-    int count = 0;
-    bool collided = false;
+    double x, y;
+    int count;
+    bool collided;
+    void Add(Vec2 p) {
+      x += p.x;
+      y += p.y;
+      ++count;
+      collided = true;
+    }
+    Vec2 Mean() const { return {x / count, y / count}; }
   };
-  Acc ball_acc;
-  std::array<Acc, kMaxPlayers> acc{};
+  Acc ball_acc{0.0, 0.0, 0, false};
+  std::array<Acc, kMaxPlayers> acc;
   const double bp = params.ball_size + params.player_size;
   const double pp = 2.0 * params.player_size;
   // the enabled slots, in slot order (the pair loop below then costs nothing for empty slots)
   std::array<int, kMaxPlayers> on;
   int n_on = 0;
   for (int i = 0; i < kMaxPlayers; ++i) {
-    if (w.players[i].enabled) on[n_on++] = i;
+    if (w.players[i].enabled) {
+      on[n_on++] = i;
+      acc[i] = {0.0, 0.0, 0, false};
+    }
   }
   bool col = false;
   int max_loop = 10;
   do {
     col = false;
-    ball_acc.sum = {};
+    ball_acc.x = ball_acc.y = 0.0;
     ball_acc.count = 0;
     for (int k = 0; k < n_on; ++k) {
-      acc[on[k]].sum = {};
+      acc[on[k]].x = acc[on[k]].y = 0.0;
       acc[on[k]].count = 0;
     }
     for (int k = 0; k < n_on; ++k) {
@@ -342,12 +353,8 @@ void Collisions(const Params& params, World& w) {
         Vec2 bpos, ppos;
         CollisionPos<Ball, Player>(w.rng, w.ball.pos, params.ball_size, p.pos, params.player_size,
                                    bpos, ppos);
-        ball_acc.sum += bpos;
-        ++ball_acc.count;
-        ball_acc.collided = true;
-        acc[i].sum += ppos;
-        ++acc[i].count;
-        acc[i].collided = true;
+        ball_acc.Add(bpos);
+        acc[i].Add(ppos);
       } else {
         // outside play_on the ball stays and the player is pushed off it
         Vec2 b2p;
@@ -356,12 +363,8 @@ void Collisions(const Params& params, World& w) {
         } else {
           b2p = (p.pos - w.ball.pos).with_length(bp + kEps);
         }
-        ball_acc.sum += w.ball.pos;
-        ++ball_acc.count;
-        ball_acc.collided = true;
-        acc[i].sum += w.ball.pos + b2p;
-        ++acc[i].count;
-        acc[i].collided = true;
+        ball_acc.Add(w.ball.pos);
+        acc[i].Add(w.ball.pos + b2p);
       }
     }
     for (int ka = 0; ka + 1 < n_on; ++ka) {
@@ -376,19 +379,15 @@ void Collisions(const Params& params, World& w) {
         Vec2 apos, bpos;
         CollisionPos<Player, Player>(w.rng, a.pos, params.player_size, b.pos, params.player_size,
                                      apos, bpos);
-        acc[i].sum += apos;
-        ++acc[i].count;
-        acc[i].collided = true;
-        acc[j].sum += bpos;
-        ++acc[j].count;
-        acc[j].collided = true;
+        acc[i].Add(apos);
+        acc[j].Add(bpos);
       }
     }
     if (!col) break;
-    if (ball_acc.count > 0) w.ball.pos = ball_acc.sum / ball_acc.count;
+    if (ball_acc.count > 0) w.ball.pos = ball_acc.Mean();
     for (int k = 0; k < n_on; ++k) {
       const int i = on[k];
-      if (acc[i].count > 0) w.players[i].pos = acc[i].sum / acc[i].count;
+      if (acc[i].count > 0) w.players[i].pos = acc[i].Mean();
     }
     --max_loop;
   } while (max_loop > 0);
@@ -571,9 +570,15 @@ void TrainerChangeMode(const Params& params, World& w, PlayMode mode) {
 Events Step(const Params& params, World& w) {
   Events ev;
   ev.mode_before = w.play_mode;
-  // the legs' dashes become accelerations; this cycle's command flags are cleared
+  // the enabled slots, once (no step enables or disables a player)
+  std::array<Player*, kMaxPlayers> on;
+  int n_on = 0;
   for (Player& p : w.players) {
-    if (!p.enabled) continue;
+    if (p.enabled) on[n_on++] = &p;
+  }
+  // the legs' dashes become accelerations; this cycle's command flags are cleared
+  for (int k = 0; k < n_on; ++k) {
+    Player& p = *on[k];
     ApplyPendingDash(params, w.rng, p);
     p.kicked = p.kick_issued;
     p.kick_issued = false;
@@ -583,9 +588,7 @@ Events Step(const Params& params, World& w) {
   }
   const PlayMode mode = w.play_mode;
   if (mode == PlayMode::kBeforeKickOff) {
-    for (Player& p : w.players) {
-      if (p.enabled) TurnOnly(p);
-    }
+    for (int k = 0; k < n_on; ++k) TurnOnly(*on[k]);
     ++w.stoppage_time;
     detail::RefereeAnalyse(params, w, ev);
   } else if (mode == PlayMode::kTimeOver) {
@@ -595,9 +598,7 @@ Events Step(const Params& params, World& w) {
     if (stoppage) w.ball_catcher = -1;
     // Stadium::incMovableObjects
     IncBall(params, w);
-    for (Player& p : w.players) {
-      if (p.enabled) IncPlayer(params, w, p);
-    }
+    for (int k = 0; k < n_on; ++k) IncPlayer(params, w, *on[k]);
     detail::Collisions(params, w);
     if (w.ball_catcher >= 0) {
       const Player& g = w.players[w.ball_catcher];
@@ -618,9 +619,7 @@ Events Step(const Params& params, World& w) {
       detail::RefereeAnalyse(params, w, ev);
     }
   }
-  for (Player& p : w.players) {
-    if (p.enabled) UpdateStamina(params, p);
-  }
+  for (int k = 0; k < n_on; ++k) UpdateStamina(params, *on[k]);
   ev.mode_after = w.play_mode;
   return ev;
 }
