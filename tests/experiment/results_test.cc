@@ -4,8 +4,10 @@
 #include "imbbop/experiment/results.h"
 
 #include <gtest/gtest.h>
+
 #include <unistd.h>
 #include <nlohmann/json.hpp>
+#include "../test_util.h"
 
 #include <cstddef>
 #include <filesystem>
@@ -26,6 +28,9 @@ namespace imbbop::experiment {
 namespace {
 
 namespace fs = std::filesystem;
+using imbbop::test::Lines;
+using imbbop::test::ReadFile;
+using imbbop::test::Scratch;
 using nlohmann::json;
 
 // 2 strikers x 2 goalies, 5000 cycles each
@@ -64,37 +69,6 @@ StudyResult Synthetic(const StudyConfig& c,
     r.cells.push_back(p);
   }
   return r;
-}
-
-// a scratch directory of this test process
-fs::path Scratch() {
-  static const fs::path dir = [] {
-    fs::path p = fs::temp_directory_path() / ("imbbop_results_test_" + std::to_string(getpid()));
-    fs::create_directories(p);
-    return p;
-  }();
-  return dir;
-}
-
-class ScratchCleanup : public ::testing::Environment {
- public:
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(Scratch(), ec);
-  }
-};
-const auto* const kCleanup = ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
-
-std::string ReadFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-std::vector<std::string> Lines(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) out.push_back(line);
-  return out;
 }
 
 TEST(Results, JsonHasTheMetaSetupAndEveryParameter) {

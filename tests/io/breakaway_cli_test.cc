@@ -2,9 +2,11 @@
 // same for any thread count), parameter strings with commas, the game logs (which replay the
 // study), and one-line errors that leave nothing written for bad input.
 #include <gtest/gtest.h>
+
 #include <sys/wait.h>
 #include <unistd.h>
 #include <nlohmann/json.hpp>
+#include "../test_util.h"
 
 #include <algorithm>
 #include <cstdlib>
@@ -22,40 +24,10 @@ namespace imbbop {
 namespace {
 
 namespace fs = std::filesystem;
+using imbbop::test::Lines;
+using imbbop::test::ReadFile;
+using imbbop::test::Scratch;
 using nlohmann::json;
-
-// a scratch directory of this test process
-fs::path Scratch() {
-  static const fs::path dir = [] {
-    fs::path p =
-        fs::temp_directory_path() / ("imbbop_breakaway_cli_test_" + std::to_string(getpid()));
-    fs::create_directories(p);
-    return p;
-  }();
-  return dir;
-}
-
-// removes the scratch directory after the last test
-class ScratchCleanup : public ::testing::Environment {
- public:
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(Scratch(), ec);
-  }
-};
-const auto* const kCleanup = ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
-
-std::string ReadFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
-std::vector<std::string> Lines(const std::string& text) {
-  std::vector<std::string> out;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) out.push_back(line);
-  return out;
-}
 
 // a fresh path in the scratch directory (not created)
 fs::path Fresh(const std::string& stem) {

@@ -1,9 +1,11 @@
 // imbbop shot, through the command-line program: its JSON equals what the library computes,
 // the paper's verdicts, the picture files, and one-line errors for bad input.
 #include <gtest/gtest.h>
+
 #include <sys/wait.h>
 #include <unistd.h>
 #include <nlohmann/json.hpp>
+#include "../test_util.h"
 
 #include <array>
 #include <cmath>
@@ -27,32 +29,10 @@ namespace imbbop {
 namespace {
 
 namespace fs = std::filesystem;
+using imbbop::test::Lines;
+using imbbop::test::ReadFile;
+using imbbop::test::Scratch;
 using nlohmann::json;
-
-// a scratch directory of this test process
-fs::path Scratch() {
-  static const fs::path dir = [] {
-    fs::path p = fs::temp_directory_path() / ("imbbop_shot_cli_test_" + std::to_string(getpid()));
-    fs::create_directories(p);
-    return p;
-  }();
-  return dir;
-}
-
-// removes the scratch directory after the last test
-class ScratchCleanup : public ::testing::Environment {
- public:
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(Scratch(), ec);
-  }
-};
-const auto* const kCleanup = ::testing::AddGlobalTestEnvironment(new ScratchCleanup);
-
-std::string ReadFile(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
 
 struct Result {
   int rc = -1;
