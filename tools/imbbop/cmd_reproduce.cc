@@ -466,6 +466,9 @@ void AddReproduce(CLI::App& app) {
       fmt::print("  {}. {}: {}\n", k + 1, experiment::VerdictName(findings[primary][k].verdict),
                  findings[primary][k].claim);
     }
+    if (!sweep_verdict.empty()) {
+      fmt::print("  3 on the distance-threshold sweep: {}\n", sweep_verdict);
+    }
     fmt::print("\nwrote {}/reproduce.json, {}/report.md{}\n", *out_dir, *out_dir,
                figure ? fmt::format(", {}/figure2.png", *out_dir) : "");
     if (!figure) throw CheckFailed(fmt::format("the figure could not be drawn: {}", py_error));
