@@ -179,18 +179,7 @@ StudyResult RunStudy(const StudyConfig& cfg) {
     out.cells[i].goalie = cfg.goalies[i % ng];
     out.cells[i].seed = cfg.seed;
   }
-  for (std::size_t w = 0; w < work.size(); ++w) {
-    PairingResult& c = out.cells[work[w].cell];
-    const PairingResult& p = parts[w];
-    c.cycles += p.cycles;
-    c.attempts += p.attempts;
-    c.goals += p.goals;
-    c.caught += p.caught;
-    c.missed += p.missed;
-    c.timeouts += p.timeouts;
-    c.shots += p.shots;
-    c.shot_distance_sum += p.shot_distance_sum;
-  }
+  for (std::size_t w = 0; w < work.size(); ++w) out.cells[work[w].cell].Add(parts[w]);
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
 }

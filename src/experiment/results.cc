@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -212,6 +213,60 @@ void WriteFileAtomic(const std::string& path, std::string_view text) {
   if (std::fclose(f) != 0 && err == 0) err = errno;
   if (err != 0) throw fail(err);
   if (std::rename(tmp.c_str(), path.c_str()) != 0) throw fail(errno);
+}
+
+namespace {
+
+// "goals/attempts pct% [lo-hi]", its three parts
+struct CellParts {
+  std::string frac, pct, ci;
+};
+
+CellParts Parts(const PairingResult& r) {
+  const Interval w = Wilson(r.goals, r.attempts);
+  return {fmt::format("{}/{}", r.goals, r.attempts), fmt::format("{:.1f}%", 100.0 * r.goal_rate()),
+          fmt::format("[{:.1f}-{:.1f}]", 100.0 * w.lo, 100.0 * w.hi)};
+}
+
+}  // namespace
+
+std::string CellText(const PairingResult& cell) {
+  const CellParts p = Parts(cell);
+  return fmt::format("{} {} {}", p.frac, p.pct, p.ci);
+}
+
+std::string StudyTable(const StudyConfig& c, const StudyResult& r) {
+  const std::size_t ng = c.goalies.size();
+  std::vector<CellParts> cells;
+  std::size_t fw = 0, pw = 0, cw = 0;
+  for (const PairingResult& cell : r.cells) {
+    cells.push_back(Parts(cell));
+    fw = std::max(fw, cells.back().frac.size());
+    pw = std::max(pw, cells.back().pct.size());
+    cw = std::max(cw, cells.back().ci.size());
+  }
+  const std::string corner = "striker \\ goalie";
+  std::size_t lw = corner.size();
+  for (const agent::StrategySpec& s : c.strikers) lw = std::max(lw, s.Label().size());
+  std::size_t colw = fw + 1 + pw + 1 + cw;
+  for (const agent::StrategySpec& g : c.goalies) colw = std::max(colw, g.Label().size());
+
+  std::string out = fmt::format("{:<{}}", corner, lw);
+  for (const agent::StrategySpec& g : c.goalies) out += fmt::format("  {:<{}}", g.Label(), colw);
+  while (!out.empty() && out.back() == ' ') out.pop_back();
+  out += '\n';
+  for (std::size_t i = 0; i < c.strikers.size(); ++i) {
+    std::string line = fmt::format("{:<{}}", c.strikers[i].Label(), lw);
+    for (std::size_t j = 0; j < ng; ++j) {
+      const CellParts& t = cells[i * ng + j];
+      const std::string cell = fmt::format("{:>{}} {:>{}} {:<{}}", t.frac, fw, t.pct, pw, t.ci, cw);
+      line += fmt::format("  {:<{}}", cell, colw);
+    }
+    while (!line.empty() && line.back() == ' ') line.pop_back();
+    out += line;
+    out += '\n';
+  }
+  return out;
 }
 
 }  // namespace imbbop::experiment

@@ -323,16 +323,8 @@ TEST(Results, ShardSeedReplaysTheStudysShards) {
     PairingResult sum;
     for (std::uint64_t k = 0; k < 3; ++k) {
       const std::int64_t budget = k < 2 ? 1000 : 500;
-      const PairingResult p = RunPairing(c.params, c.strikers[i / 2], c.goalies[i % 2], budget,
-                                         ShardSeed(c.seed, i, k), c.setup);
-      sum.cycles += p.cycles;
-      sum.attempts += p.attempts;
-      sum.goals += p.goals;
-      sum.caught += p.caught;
-      sum.missed += p.missed;
-      sum.timeouts += p.timeouts;
-      sum.shots += p.shots;
-      sum.shot_distance_sum += p.shot_distance_sum;
+      sum.Add(RunPairing(c.params, c.strikers[i / 2], c.goalies[i % 2], budget,
+                         ShardSeed(c.seed, i, k), c.setup));
     }
     const PairingResult& cell = r.cells[i];
     EXPECT_EQ(sum.cycles, cell.cycles) << i;

@@ -318,48 +318,8 @@ double Since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-// "goals/attempts pct% [lo-hi]", its three parts
-struct CellText {
-  std::string frac, pct, ci;
-};
-
-CellText FormatCell(const experiment::PairingResult& r) {
-  const experiment::Interval w = experiment::Wilson(r.goals, r.attempts);
-  return {fmt::format("{}/{}", r.goals, r.attempts), fmt::format("{:.1f}%", 100.0 * r.goal_rate()),
-          fmt::format("[{:.1f}-{:.1f}]", 100.0 * w.lo, 100.0 * w.hi)};
-}
-
 void PrintTable(const experiment::StudyConfig& c, const experiment::StudyResult& r) {
-  const std::size_t ng = c.goalies.size();
-  std::vector<CellText> cells;
-  std::size_t fw = 0, pw = 0, cw = 0;
-  for (const experiment::PairingResult& cell : r.cells) {
-    cells.push_back(FormatCell(cell));
-    fw = std::max(fw, cells.back().frac.size());
-    pw = std::max(pw, cells.back().pct.size());
-    cw = std::max(cw, cells.back().ci.size());
-  }
-  const std::string corner = "striker \\ goalie";
-  std::size_t lw = corner.size();
-  for (const agent::StrategySpec& s : c.strikers) lw = std::max(lw, s.Label().size());
-  std::size_t colw = fw + 1 + pw + 1 + cw;
-  for (const agent::StrategySpec& g : c.goalies) colw = std::max(colw, g.Label().size());
-
-  std::string out = fmt::format("{:<{}}", corner, lw);
-  for (const agent::StrategySpec& g : c.goalies) out += fmt::format("  {:<{}}", g.Label(), colw);
-  while (!out.empty() && out.back() == ' ') out.pop_back();
-  out += '\n';
-  for (std::size_t i = 0; i < c.strikers.size(); ++i) {
-    std::string line = fmt::format("{:<{}}", c.strikers[i].Label(), lw);
-    for (std::size_t j = 0; j < ng; ++j) {
-      const CellText& t = cells[i * ng + j];
-      const std::string cell = fmt::format("{:>{}} {:>{}} {:<{}}", t.frac, fw, t.pct, pw, t.ci, cw);
-      line += fmt::format("  {:<{}}", cell, colw);
-    }
-    while (!line.empty() && line.back() == ' ') line.pop_back();
-    out += line + '\n';
-  }
-  fmt::print("{}", out);
+  fmt::print("{}", experiment::StudyTable(c, r));
 
   // what the aliases stand for
   std::string legend;

@@ -40,13 +40,7 @@ struct Study {
   std::string name;  // file-name stem, e.g. era1999_10000
 };
 
-std::string Cell(const PairingResult& c) {
-  const auto ci = experiment::Wilson(c.goals, c.attempts);
-  return fmt::format("{}/{} {:.1f}% [{:.1f}-{:.1f}]", c.goals, c.attempts, 100.0 * c.goal_rate(),
-                     100.0 * ci.lo, 100.0 * ci.hi);
-}
-
-// the study as a text table (strikers x goalies)
+// the study as a table (strikers x goalies): markdown, or aligned text
 std::string Table(const Study& s, bool markdown) {
   const auto& cfg = s.config;
   std::string out;
@@ -62,23 +56,12 @@ std::string Table(const Study& s, bool markdown) {
       out += st.Label() == st.ToString() ? fmt::format("| `{}` |", st.ToString())
                                          : fmt::format("| {} `{}` |", st.Label(), st.ToString());
       for (std::size_t j = 0; j < ng; ++j)
-        out += fmt::format(" {} |", Cell(s.result.cells[i * ng + j]));
+        out += fmt::format(" {} |", experiment::CellText(s.result.cells[i * ng + j]));
       out += "\n";
     }
     return out;
   }
-  out += fmt::format("{:<6}", "");
-  for (const auto& g : cfg.goalies) {
-    out += fmt::format("  {:<30}", fmt::format("{} {}", g.Label(), g.ToString()));
-  }
-  out += "\n";
-  for (std::size_t i = 0; i < cfg.strikers.size(); ++i) {
-    out += fmt::format("{:<6}", cfg.strikers[i].Label());
-    for (std::size_t j = 0; j < ng; ++j)
-      out += fmt::format("  {:<30}", Cell(s.result.cells[i * ng + j]));
-    out += "\n";
-  }
-  return out;
+  return experiment::StudyTable(cfg, s.result);
 }
 
 std::pair<int, int> AttemptRange(const Study& s) {
@@ -186,8 +169,10 @@ void AddReproduce(CLI::App& app) {
         "--scale {} --profile {}{}",
         *out_dir, *seed, *cycles, *scale, fmt::format("{}", fmt::join(*profiles, " ")),
         *sweep ? "" : " --no-sweep");
-    fmt::print("imbbop reproduce: seed {}, {} and {} cycles per pairing, profiles {}, {} threads\n",
-               *seed, *cycles, *cycles * *scale, fmt::join(*profiles, ", "), *threads);
+    fmt::print("imbbop reproduce: seed {}, {} cycles per pairing, profiles {}, {} threads\n", *seed,
+               *scale > 1 ? fmt::format("{} and {}", *cycles, *cycles * *scale)
+                          : fmt::format("{}", *cycles),
+               fmt::join(*profiles, ", "), *threads);
     std::fflush(stdout);
 
     const auto strikers = agent::ParseStrategyList({"all"}, "striker");

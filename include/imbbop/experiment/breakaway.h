@@ -43,6 +43,17 @@ struct PairingResult {
   int goals = 0, caught = 0, missed = 0, timeouts = 0;
   int shots = 0;                   // attempts in which the striker shot
   double shot_distance_sum = 0.0;  // m, sum over shots of the ball's distance to the goal
+  // Adds another run's counts (e.g. a shard of the same pairing) to these.
+  void Add(const PairingResult& o) {
+    cycles += o.cycles;
+    attempts += o.attempts;
+    goals += o.goals;
+    caught += o.caught;
+    missed += o.missed;
+    timeouts += o.timeouts;
+    shots += o.shots;
+    shot_distance_sum += o.shot_distance_sum;
+  }
   // Goals per attempt (0 without attempts).
   double goal_rate() const { return attempts > 0 ? static_cast<double>(goals) / attempts : 0.0; }
   // Mean distance (m) from which the striker shot.

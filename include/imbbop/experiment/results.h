@@ -45,6 +45,12 @@ std::vector<StrikerComparison> CompareStrikers(const StudyConfig& config,
 // timeouts,goal_rate,wilson_lo,wilson_hi,mean_shot_distance_m.
 std::string StudyCsv(const StudyResult& result);
 
+// One cell as "goals/attempts pct% [lo-hi]" (Wilson 95% interval, in %).
+std::string CellText(const PairingResult& cell);
+
+// The study as an aligned text table, strikers down, goalies across, one CellText per cell.
+std::string StudyTable(const StudyConfig& config, const StudyResult& result);
+
 // Writes text to path through path + ".tmp" and a rename; throws std::runtime_error naming the
 // path if it cannot (the temporary file is removed).
 void WriteFileAtomic(const std::string& path, std::string_view text);
