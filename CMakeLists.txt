@@ -57,7 +57,7 @@ imbbop_add_layer(sim
   DEPS imbbop::geom)
 imbbop_add_layer(model
   SOURCES src/model/imbbop.cc src/model/ball.cc src/model/estimate.cc src/model/shot.cc
-          src/model/steal.cc src/model/breakaway.cc
+          src/model/steal.cc src/model/breakaway.cc src/model/kick.cc
   DEPS imbbop::sim)
 imbbop_add_layer(agent
   SOURCES src/agent/belief.cc src/agent/skills.cc src/agent/strategy.cc src/agent/striker.cc
@@ -70,7 +70,7 @@ imbbop_add_layer(io
   DEPS imbbop::sim PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
 imbbop_add_layer(experiment
   SOURCES src/experiment/stats.cc src/experiment/breakaway.cc src/experiment/findings.cc
-          src/experiment/results.cc
+          src/experiment/results.cc src/experiment/report.cc src/experiment/trials.cc
   DEPS imbbop::agent PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
 
 install(DIRECTORY include/imbbop DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
@@ -88,7 +88,8 @@ if(IMBBOP_TOOLS)
   add_executable(imbbop
     tools/imbbop/main.cc tools/imbbop/cmd_demo.cc tools/imbbop/cmd_params.cc
     tools/imbbop/cmd_conformance.cc tools/imbbop/cmd_shot.cc tools/imbbop/svg.cc
-    tools/imbbop/cmd_breakaway.cc tools/imbbop/cmd_reproduce.cc tools/imbbop/python.cc)
+    tools/imbbop/cmd_breakaway.cc tools/imbbop/cmd_reproduce.cc tools/imbbop/python.cc
+    tools/imbbop/sim_options.cc)
   # the figure script, embedded so that an installed imbbop needs no source tree
   file(READ ${PROJECT_SOURCE_DIR}/scripts/figure2.py IMBBOP_FIGURE2_PY)
   file(WRITE ${PROJECT_BINARY_DIR}/generated/figure2_py.h

@@ -110,43 +110,28 @@ BodyCommand KickToward(const Params& params, const PlayerBelief& me, const BallB
   return KickFor(params, me, ball.pos, u * s - ball.vel);
 }
 
-BodyCommand ShootAt(const Params& params, const Belief& b, Vec2 target, bool* final_kick,
-                    bool allow_setup) {
+model::KickState KickStateOf(const Belief& b) {
   const PlayerBelief& me = b.me();
-  const Vec2 u = (target - b.ball.pos).with_length(1.0);
-  const double s1 = model::OneKickSpeed(params, me.pos, me.body, b.ball.pos, b.ball.vel, u);
-  *final_kick = true;
-  if (!allow_setup || s1 >= params.ball_speed_max - 0.05) {
-    return KickToward(params, me, b.ball, target, s1);
-  }
-  // a first kick that leaves the ball in front of the player, still kickable, moving along the
-  // shot; the player drifts by its velocity meanwhile
-  const double max_a1 = model::MaxKickAccel(params, me.pos, me.body, b.ball.pos);
-  const Vec2 next_me = me.pos + me.vel;
-  PlayerBelief me_next = me;
-  me_next.pos = next_me;
-  me_next.vel = me.vel * params.player_decay;
-  double best = s1 + 0.15;  // a set-up kick costs a cycle: only worth it for a real gain
-  Vec2 best_a1;
-  bool setup = false;
-  for (const double r : {0.5, 0.7, 0.9}) {
-    for (const double ang : {0.0, -30.0, 30.0, -60.0, 60.0}) {
-      const Vec2 b1 = next_me + Vec2::FromPolarDeg(r, me.body + ang);
-      const Vec2 a1 = b1 - (b.ball.pos + b.ball.vel);
-      if (a1.r() > max_a1) continue;
-      const Vec2 v1 = (b.ball.vel + a1) * params.ball_decay;
-      const Vec2 u2 = (target - b1).with_length(1.0);
-      const double s2 = model::OneKickSpeed(params, me_next.pos, me.body, b1, v1, u2);
-      if (s2 > best) {
-        best = s2;
-        best_a1 = a1;
-        setup = true;
-      }
-    }
-  }
-  if (!setup) return KickToward(params, me, b.ball, target, s1);
-  *final_kick = false;
-  return KickFor(params, me, b.ball.pos, best_a1);
+  return {me.pos, me.vel, me.body, b.ball.pos, b.ball.vel};
+}
+
+BodyCommand HardShot(const model::KickPlanner& planner, const Belief& b, Vec2 target,
+                     int max_kicks, model::ShotPlan* plan) {
+  const model::ShotPlan p = planner.Plan(KickStateOf(b), target, max_kicks);
+  if (plan != nullptr) *plan = p;
+  if (!p.valid) return {};
+  return BodyCommand::Kick(p.first_power, p.first_dir);
+}
+
+BodyCommand FollowShot(const model::KickPlanner& planner, const Belief& b,
+                       const model::ShotPlan& committed, int kicks_done, Vec2 target,
+                       model::ShotPlan* plan, bool* replanned) {
+  model::ShotPlan p = planner.Follow(KickStateOf(b), committed, kicks_done, target);
+  *replanned = !p.valid;
+  if (!p.valid) p = planner.Plan(KickStateOf(b), target, committed.kicks - kicks_done);
+  *plan = p;
+  if (!p.valid) return {};
+  return BodyCommand::Kick(p.first_power, p.first_dir);
 }
 
 BodyCommand Dribble(const Params& params, const Belief& b, Vec2 target, double speed) {

@@ -1,8 +1,11 @@
 #include "imbbop/agent/strategy.h"
 
+#include <algorithm>
+#include <array>
 #include <charconv>
 #include <cmath>
-#include <sstream>
+#include <cstdio>
+#include <set>
 
 #include "strategies.h"
 
@@ -16,11 +19,37 @@ std::string Trim(std::string_view s) {
   return std::string(s.substr(b, e - b + 1));
 }
 
+// the shortest text that reads back as v (so distinct values never print alike)
 std::string Num(double v) {
-  std::ostringstream o;
-  o << v;
-  return o.str();
+  std::array<char, 64> buf{};
+  const auto [end, ec] = std::to_chars(buf.data(), buf.data() + buf.size(), v);
+  if (ec != std::errc()) return "?";
+  return std::string(buf.data(), end);
 }
+
+// the whole of text as a finite number, or false
+bool ParseNumber(const std::string& text, double& out) {
+  double v = 0.0;
+  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (text.empty() || ec != std::errc() || ptr != text.data() + text.size() || !std::isfinite(v)) {
+    return false;
+  }
+  out = v;
+  return true;
+}
+
+// v rounded to 12 significant digits: LO + k*STEP without binary noise (0.3, not
+// 0.30000000000000004)
+double Round12(double v) {
+  std::array<char, 64> buf{};
+  std::snprintf(buf.data(), buf.size(), "%.12g", v);
+  double r = v;
+  ParseNumber(buf.data(), r);
+  return r == 0.0 ? 0.0 : r;  // no "-0"
+}
+
+// Most combinations one spec's ranges may expand to.
+constexpr double kMaxCombinations = 10000;
 
 const StrategyInfo* FindInfo(std::string_view name) {
   for (const StrategyInfo& i : Strategies()) {
@@ -102,12 +131,65 @@ std::string StrategySpec::Label() const {
   return alias.empty() ? ToString() : alias;
 }
 
-StrategySpec ParseStrategy(std::string_view text_in, std::string_view role) {
-  std::string text = Trim(text_in);
+namespace {
+
+// A parsed strategy string whose parameters may hold ranges: every value of each parameter,
+// in the registry's parameter order.
+struct ParsedSpec {
+  const StrategyInfo* info = nullptr;
   std::string alias;
+  std::vector<std::vector<double>> values;  // per info->params entry, at least one value
+  bool has_range = false;
+};
+
+// the values of the range "LO:HI:STEP" (text) of parameter ps of strategy name
+std::vector<double> ExpandRange(const std::string& name, const ParamSpec& ps,
+                                const std::string& text) {
+  std::vector<std::string> parts;
+  std::size_t at = 0;
+  for (;;) {
+    const auto colon = text.find(':', at);
+    parts.push_back(Trim(text.substr(at, colon == std::string::npos ? colon : colon - at)));
+    if (colon == std::string::npos) break;
+    at = colon + 1;
+  }
+  const std::string what = name + ": " + ps.name + " = " + text;
+  if (parts.size() != 3) throw StrategyError(what + ": a range is LO:HI:STEP, e.g. 2:12:2");
+  double lo = 0.0, hi = 0.0, step = 0.0;
+  const char* part_names[] = {"LO", "HI", "STEP"};
+  double* part_values[] = {&lo, &hi, &step};
+  for (int i = 0; i < 3; ++i) {
+    if (!ParseNumber(parts[i], *part_values[i])) {
+      throw StrategyError(what + ": " + part_names[i] + " '" + parts[i] + "' is not a number");
+    }
+  }
+  if (step <= 0.0) throw StrategyError(what + ": STEP must be > 0");
+  if (lo > hi) throw StrategyError(what + ": LO must be <= HI");
+  // HI is on the grid if it is within 1e-9 (relative) of LO + k*STEP
+  const double q = (hi - lo) / step;
+  const double last = std::floor(q + 1e-9 * std::max(1.0, q));
+  if (!(last + 1 <= kMaxCombinations)) {
+    throw StrategyError(what + ": " + Num(last + 1) + " values, more than the " +
+                        Num(kMaxCombinations) + " a spec may expand to");
+  }
+  std::vector<double> out;
+  for (int k = 0; k <= static_cast<int>(last); ++k) {
+    const double v = Round12(lo + k * step);
+    if (v < ps.min || v > ps.max) {
+      throw StrategyError(what + ": " + Num(v) + " is out of range [" + Num(ps.min) + ", " +
+                          Num(ps.max) + "] (" + ps.doc + ")");
+    }
+    out.push_back(v);
+  }
+  return out;
+}
+
+ParsedSpec ParseRanges(std::string_view text_in, std::string_view role) {
+  std::string text = Trim(text_in);
+  ParsedSpec parsed;
   for (const auto& [a, full] : Aliases()) {
     if (text == a) {
-      alias = a;
+      parsed.alias = a;
       text = full;
       break;
     }
@@ -127,10 +209,9 @@ StrategySpec ParseStrategy(std::string_view text_in, std::string_view role) {
     throw StrategyError("'" + name + "' is a " + info->role + " strategy, not a " +
                         std::string(role) + " one");
   }
-  StrategySpec spec;
-  spec.name = name;
-  spec.alias = alias;
-  for (const ParamSpec& p : info->params) spec.params[p.name] = p.default_value;
+  parsed.info = info;
+  for (const ParamSpec& p : info->params) parsed.values.push_back({p.default_value});
+  std::set<std::string> given;
   if (open != std::string::npos) {
     if (text.back() != ')') throw StrategyError("missing ')' in '" + text + "'");
     const std::string inner = text.substr(open + 1, text.size() - open - 2);
@@ -150,29 +231,72 @@ StrategySpec ParseStrategy(std::string_view text_in, std::string_view role) {
       }
       const std::string key = Trim(item.substr(0, eq));
       const std::string value = Trim(item.substr(eq + 1));
-      const ParamSpec* ps = nullptr;
-      for (const ParamSpec& p : info->params) {
-        if (p.name == key) ps = &p;
+      std::size_t index = info->params.size();
+      for (std::size_t i = 0; i < info->params.size(); ++i) {
+        if (info->params[i].name == key) index = i;
       }
-      if (ps == nullptr) {
+      if (index == info->params.size()) {
         std::string known;
         for (const ParamSpec& p : info->params) known += (known.empty() ? "" : ", ") + p.name;
         throw StrategyError("unknown parameter '" + key + "' of " + name +
                             (known.empty() ? " (it takes none)" : " (known: " + known + ")"));
       }
+      if (!given.insert(key).second) {
+        throw StrategyError(name + ": parameter " + key + " is given twice in '" + text + "'");
+      }
+      const ParamSpec& ps = info->params[index];
+      if (value.find(':') != std::string::npos) {
+        parsed.values[index] = ExpandRange(name, ps, value);
+        parsed.has_range = true;
+        continue;
+      }
       double v = 0.0;
-      const auto [ptr, ec] = std::from_chars(value.data(), value.data() + value.size(), v);
-      if (ec != std::errc() || ptr != value.data() + value.size() || !std::isfinite(v)) {
+      if (!ParseNumber(value, v)) {
         throw StrategyError(name + ": " + key + " = '" + value + "' is not a number");
       }
-      if (v < ps->min || v > ps->max) {
-        throw StrategyError(name + ": " + key + " = " + value + " is out of range [" +
-                            Num(ps->min) + ", " + Num(ps->max) + "] (" + ps->doc + ")");
+      if (v < ps.min || v > ps.max) {
+        throw StrategyError(name + ": " + key + " = " + value + " is out of range [" + Num(ps.min) +
+                            ", " + Num(ps.max) + "] (" + ps.doc + ")");
       }
-      spec.params[key] = v;
+      parsed.values[index] = {v};
     }
   }
-  return spec;
+  double combinations = 1;
+  for (const std::vector<double>& v : parsed.values) combinations *= static_cast<double>(v.size());
+  if (combinations > kMaxCombinations) {
+    throw StrategyError("'" + text + "' expands to " + Num(combinations) +
+                        " combinations, more than the " + Num(kMaxCombinations) + " allowed");
+  }
+  return parsed;
+}
+
+// every combination of parsed's values, the last parameter varying fastest
+std::vector<StrategySpec> Expand(const ParsedSpec& parsed) {
+  const std::vector<ParamSpec>& ps = parsed.info->params;
+  std::vector<StrategySpec> out;
+  std::vector<std::size_t> k(ps.size(), 0);
+  for (;;) {
+    StrategySpec spec;
+    spec.name = parsed.info->name;
+    spec.alias = parsed.alias;
+    for (std::size_t i = 0; i < ps.size(); ++i) spec.params[ps[i].name] = parsed.values[i][k[i]];
+    out.push_back(std::move(spec));
+    std::size_t i = ps.size();
+    while (i > 0 && ++k[i - 1] == parsed.values[i - 1].size()) k[--i] = 0;
+    if (i == 0) return out;
+  }
+}
+
+}  // namespace
+
+StrategySpec ParseStrategy(std::string_view text, std::string_view role) {
+  const ParsedSpec parsed = ParseRanges(text, role);
+  if (parsed.has_range) {
+    throw StrategyError("'" + Trim(text) +
+                        "' has a range (LO:HI:STEP), which stands for several strategies: give "
+                        "it as a list (ParseStrategyList, e.g. --striker)");
+  }
+  return Expand(parsed).front();
 }
 
 std::vector<StrategySpec> ParseStrategyList(const std::vector<std::string>& items,
@@ -180,13 +304,23 @@ std::vector<StrategySpec> ParseStrategyList(const std::vector<std::string>& item
   std::vector<StrategySpec> out;
   for (const std::string& item : items) {
     if (Trim(item) == "all") {
+      // the aliases that name a strategy of this role
       for (const auto& [a, full] : Aliases()) {
-        if ((role == "striker" && a[0] == 's') || (role == "goalie" && a[0] == 'g')) {
-          out.push_back(ParseStrategy(a, role));
-        }
+        const StrategyInfo* info = FindInfo(Trim(full.substr(0, full.find('('))));
+        if (info != nullptr && info->role == role) out.push_back(ParseStrategy(a, role));
       }
     } else {
-      out.push_back(ParseStrategy(item, role));
+      for (StrategySpec& s : Expand(ParseRanges(item, role))) out.push_back(std::move(s));
+    }
+  }
+  // one strategy given twice (e.g. s1 and imbbop(margin=1,steal=6)) would be two rows alike
+  std::map<std::string, std::string> seen;  // ToString() -> Label()
+  for (const StrategySpec& s : out) {
+    const auto [it, fresh] = seen.emplace(s.ToString(), s.Label());
+    if (!fresh) {
+      throw StrategyError(
+          "'" + s.ToString() + "' is given twice" +
+          (it->second == s.Label() ? "" : " (as " + it->second + " and " + s.Label() + ")"));
     }
   }
   return out;

@@ -1,5 +1,6 @@
 #include "striker.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "imbbop/agent/skills.h"
@@ -11,21 +12,44 @@ namespace {
 model::ShotOptions Options(const model::KickPlan& ideal, Side attacking) {
   model::ShotOptions o;
   o.attacking = attacking;
-  o.teammate_shot = ideal;
+  o.teammate_shot = ideal;  // better-shot's ideal teammate (not used by the breakaway)
   return o;
 }
 
 }  // namespace
 
-Striker::Striker(const Params& params)
-    : ideal_(model::IdealShot(params)),
-      left_(params, Options(ideal_, Side::kLeft)),
-      right_(params, Options(ideal_, Side::kRight)) {}
+Striker::Striker(const Params& params, const StrikerOptions& options)
+    : options_(options),
+      planner_(params),
+      left_(params, Options(model::IdealShot(params), Side::kLeft)),
+      right_(params, Options(left_.teammate_shot(), Side::kRight)) {}
 
 void Striker::Reset() {
   shooting_ = false;
+  kicks_done_ = 0;
   across_y_ = 0.0;
   shot_.reset();
+}
+
+bool Striker::ContinueShot(const Belief& b, PlayerCommands& out) {
+  model::ShotPlan plan;
+  bool replanned = false;
+  out.body = FollowShot(planner_, b, committed_, kicks_done_, target_, &plan, &replanned);
+  if (!plan.valid) {
+    shooting_ = false;  // the ball got away (noise): the shot is lost
+    return false;
+  }
+  if (replanned) {
+    committed_ = plan;  // re-planned: follow the new plan from its first kick
+    kicks_done_ = 0;
+  }
+  ++kicks_done_;
+  ++shot_->kicks;
+  if (plan.kicks == 1) {
+    shot_->release_time = b.time;
+    shooting_ = false;
+  }
+  return true;
 }
 
 PlayerCommands Striker::Act(const Params& params, const Belief& b) {
@@ -37,14 +61,9 @@ PlayerCommands Striker::Act(const Params& params, const Belief& b) {
   const double sign = me.side == Side::kLeft ? 1.0 : -1.0;
   const Vec2 goal{sign * Params::kPitchLength * 0.5, 0.0};
 
-  // finishing a shot that needed a set-up kick
+  // the kicks after the first of a shot
   if (shooting_) {
-    if (kickable) {
-      bool final_kick = true;
-      out.body = ShootAt(params, b, target_, &final_kick, /*allow_setup=*/false);
-      shooting_ = false;
-      return out;
-    }
+    if (kickable && ContinueShot(b, out)) return out;
     shooting_ = false;
   }
   if (!kickable) {
@@ -57,36 +76,63 @@ PlayerCommands Striker::Act(const Params& params, const Belief& b) {
   c.shot_margin = model::kNever;
   c.cycles_to_steal = model::kNever;
   const model::ShotModel& shots = me.side == Side::kLeft ? left_ : right_;
-  c.shot_target = shots.targets()[b.ball.pos.y > 0.0 ? 0 : 1];
   const int g = b.OpponentGoalie();
+  // the shot-target: of the two, the one whose line from the ball is further from the goalie
+  int chosen = b.ball.pos.y > 0.0 ? 0 : 1;
   if (g >= 0) {
-    model::ShotInput in;
-    in.ball = b.ball.pos;
-    in.speed = ideal_.speed;
-    in.kick_cycles = ideal_.kicks;
-    in.goalie = b.players[g].estimate();
-    in.goalie_body = b.players[g].body;
-    const model::ShotEval e = shots.Evaluate(in);
-    c.shot_margin = e.shot_margin();
-    c.shot_target = e.best().target;
+    double best = -1.0;
+    for (int i = 0; i < 2; ++i) {
+      const Vec2 t = shots.targets()[i];
+      const Vec2 path = t - b.ball.pos;
+      const double len = path.r();
+      const double s = len > 0.0 ? std::clamp((b.players[g].pos - b.ball.pos).dot(path) / len,
+                                              0.0, len)
+                                 : 0.0;
+      const double d = len > 0.0 ? b.players[g].pos.dist(b.ball.pos + path * (s / len)) : 0.0;
+      if (d > best) {
+        best = d;
+        chosen = i;
+      }
+    }
+  }
+  c.shot_target = shots.targets()[chosen];
+  // the shot the striker would make now: its own kick plan, rated by the ideal goalie model
+  c.plan = planner_.Plan(model::KickState{me.pos, me.vel, me.body, b.ball.pos, b.ball.vel},
+                         c.shot_target, options_.max_shot_kicks);
+  if (g >= 0) {
+    if (c.plan.valid) {
+      model::ShotInput in;
+      in.ball = c.plan.release;
+      in.speed = c.plan.speed;
+      in.kick_cycles = c.plan.kicks;  // the goalie reacts to the first kick
+      in.goalie = b.players[g].estimate();
+      in.goalie_body = b.players[g].body;
+      c.shot_margin = shots.ExplainAt(in, c.shot_target).shot_margin();
+    }
     c.cycles_to_steal =
         model::CyclesToSteal(params, b.ball.pos, me.pos, b.players[g].estimate()).cycles_to_steal;
   }
   // dribble toward a point slightly across the front of the goal, on the side away from where
   // the breakaway started (chosen once, so the target does not flip as the ball crosses y = 0);
   // at it, shoot regardless
-  if (across_y_ == 0.0) across_y_ = b.ball.pos.y > 0.0 ? -4.0 : 4.0;
-  const Vec2 across{goal.x - sign * 6.0, across_y_};
-  const bool at_end = b.ball.pos.dist(across) < 2.0 || sign * b.ball.pos.x > goal.x * sign - 3.0;
-  if (ShouldShoot(c) || at_end) {
-    if (!shot_) shot_ = ShotRecord{b.time, c.goal_distance, c.shot_margin, c.cycles_to_steal};
+  if (across_y_ == 0.0) across_y_ = b.ball.pos.y > 0.0 ? -options_.across_y : options_.across_y;
+  const Vec2 across{goal.x - sign * options_.across_x, across_y_};
+  const bool at_end = b.ball.pos.dist(across) < options_.end_radius ||
+                      sign * b.ball.pos.x > goal.x * sign - 3.0;
+  if (c.plan.valid && (ShouldShoot(c) || at_end)) {
+    shot_ = ShotRecord{b.time,         c.goal_distance, c.shot_margin, c.cycles_to_steal,
+                       c.plan.speed,   c.plan.kicks,    0,             -1};
     target_ = c.shot_target;
-    bool final_kick = true;
-    out.body = ShootAt(params, b, target_, &final_kick);
-    shooting_ = !final_kick;
+    committed_ = c.plan;
+    kicks_done_ = 1;
+    shooting_ = c.plan.kicks > 1;
+    // the plan just rated is the one executed: its first kick now, its spots after
+    out.body = BodyCommand::Kick(c.plan.first_power, c.plan.first_dir);
+    ++shot_->kicks;
+    if (c.plan.kicks == 1) shot_->release_time = b.time;
     return out;
   }
-  out.body = Dribble(params, b, across, 1.2);
+  out.body = Dribble(params, b, across, options_.dribble_speed);
   return out;
 }
 

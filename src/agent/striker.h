@@ -8,10 +8,20 @@
 
 #include "imbbop/agent/strategy.h"
 #include "imbbop/model/ball.h"
+#include "imbbop/model/kick.h"
 #include "imbbop/model/shot.h"
 #include "imbbop/model/steal.h"
 
 namespace imbbop::agent::detail {
+
+// How the breakaway striker plays (the behaviour's constants, shared by every strategy).
+struct StrikerOptions {
+  int max_shot_kicks = 4;       // kicks a hard shot may take (the paper: "4 or fewer cycles")
+  double across_x = 6.0;        // m before the goal line: the dribble's end point ...
+  double across_y = 4.0;        // m ... this far across the goal's axis, away from the start
+  double end_radius = 2.0;      // m: within this of the end point (or 3 m from the line) shoot
+  double dribble_speed = 1.2;   // m/cycle, the fastest dribble kick
+};
 
 // What a striker decides from, computed once per cycle while it has the ball.
 struct ShotContext {
@@ -19,11 +29,12 @@ struct ShotContext {
   double shot_margin = 0.0;      // cycles (model::ShotEval, kNever without a goalie)
   double cycles_to_steal = 0.0;  // cycles, the goalie's (kNever without a goalie)
   Vec2 shot_target;              // m, the model's shot-target
+  model::ShotPlan plan;          // the shot the striker would make now, as the model rates it
 };
 
 class Striker : public Agent {
  public:
-  explicit Striker(const Params& params);
+  explicit Striker(const Params& params, const StrikerOptions& options = {});
   PlayerCommands Act(const Params& params, const Belief& belief) override;
   void Reset() override;
   std::optional<ShotRecord> shot() const override { return shot_; }
@@ -33,9 +44,15 @@ class Striker : public Agent {
   virtual bool ShouldShoot(const ShotContext& c) const = 0;
 
  private:
-  model::KickPlan ideal_;          // the fastest shot the model allows (constant per Params)
+  // Sends this cycle's kick of the shot being made (committed_); false if the ball is lost.
+  bool ContinueShot(const Belief& b, PlayerCommands& out);
+
+  StrikerOptions options_;
+  model::KickPlanner planner_;     // the striker's own kicks: the shot it will make
   model::ShotModel left_, right_;  // the ideal goalie model attacking either goal
-  bool shooting_ = false;          // between a set-up kick and the final kick of a shot
+  bool shooting_ = false;          // between the first and the final kick of a shot
+  model::ShotPlan committed_;      // the shot being made (its plan when it began, or re-planned)
+  int kicks_done_ = 0;             // kicks of committed_ sent
   Vec2 target_;
   double across_y_ = 0.0;  // m, the dribble target's side, chosen once per trial (0: not yet)
   std::optional<ShotRecord> shot_;

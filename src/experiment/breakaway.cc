@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
+#include <cstring>
 #include <chrono>
 #include <mutex>
 #include <thread>
@@ -35,7 +37,6 @@ void StartTrial(const Params& params, const TrialSetup& setup, World& w) {
   const Vec2 goalie{goal.x - setup.goalie_depth, 0.0};
   const double goalie_body = 180.0;
   const Vec2 still{};
-  w.ball_catcher = -1;
   TrainerChangeMode(params, w, PlayMode::kPlayOn);
   TrainerMoveBall(w, ball, still);
   TrainerMovePlayer(params, w, kStriker, striker, &striker_body, &still);
@@ -44,50 +45,237 @@ void StartTrial(const Params& params, const TrialSetup& setup, World& w) {
     Recover(params, w.players[kStriker]);
     Recover(params, w.players[kGoalie]);
   }
-  w.referee.prev_ball_pos = ball;
+}
+
+namespace {
+
+// one trial's accounting, cycle by cycle
+class TrialTracker {
+ public:
+  void Begin(const World& w, std::uint64_t seed) {
+    rec_ = TrialRecord{};
+    rec_.seed = seed;
+    rec_.start_time = w.time;
+    rec_.start_x = w.ball.pos.x;
+    rec_.start_y = w.ball.pos.y;
+    released_ = rebound_ = post_ = false;
+  }
+  // after each step; true once the trial is over (rec() then holds it)
+  bool Observe(const Params& params, const TrialSetup& setup, const World& w, const Events& ev,
+               const agent::Agent& striker) {
+    ++rec_.cycles;
+    const auto shot = striker.shot();
+    if (released_) {
+      // anything that touches the ball after the shot makes a later catch a rebound's
+      if (ev.ball_hit_post) post_ = rebound_ = true;
+      for (const Player& p : w.players) rebound_ = rebound_ || (p.enabled && p.collided_ball);
+      if (shot && shot->time != shot_time_) rebound_ = true;  // the striker shot again
+    } else if (shot && shot->release_time >= 0) {
+      // the final kick was this cycle's: the speed it gave (before this cycle's decay)
+      released_ = true;
+      shot_time_ = shot->time;
+      rec_.shot_speed = w.ball.vel.r() / params.ball_decay;
+      if (ev.ball_hit_post) post_ = rebound_ = true;
+      for (const Player& p : w.players) rebound_ = rebound_ || (p.enabled && p.collided_ball);
+    }
+    if (ev.goal == Side::kLeft) {
+      rec_.cause = Cause::kGoal;
+    } else if (w.ball_catcher == kGoalie) {
+      rec_.cause = !released_ ? Cause::kCaughtBeforeShot
+                   : rebound_ ? Cause::kCaughtAfterRebound
+                              : Cause::kCaughtFromShot;
+      rec_.goalie_x = w.ball.pos.x;
+      rec_.goalie_y = w.ball.pos.y;
+    } else if (w.play_mode != PlayMode::kPlayOn) {
+      // over the attacked goal line outside the goal: a goal kick, or a corner off the goalie
+      const bool over_goal_line = w.play_mode == PlayMode::kGoalKickRight ||
+                                  w.play_mode == PlayMode::kCornerKickLeft;
+      rec_.cause = !released_          ? Cause::kOutOfPlay
+                   : post_             ? Cause::kPost
+                   : over_goal_line    ? Cause::kWide
+                                       : Cause::kOutOfPlay;
+    } else if (rec_.cycles >= setup.trial_cycle_limit) {
+      rec_.cause = Cause::kTimeout;
+    } else {
+      return false;
+    }
+    if (shot) {
+      rec_.shot = true;
+      rec_.decision_cycle = shot->time - rec_.start_time;
+      rec_.decision_distance = shot->goal_distance;
+      rec_.shot_margin = shot->shot_margin;
+      rec_.cycles_to_steal = shot->cycles_to_steal;
+      rec_.model_shot_speed = shot->model_speed;
+      rec_.model_kicks = shot->model_kicks;
+      rec_.kicks = shot->kicks;
+    }
+    return true;
+  }
+  const TrialRecord& rec() const { return rec_; }
+
+ private:
+  TrialRecord rec_;
+  bool released_ = false, rebound_ = false, post_ = false;
+  int shot_time_ = -1;
+};
+
+// The seed of trial index of a shard seeded shard_seed.
+std::uint64_t TrialSeed(std::uint64_t shard_seed, std::uint64_t index) {
+  Rng r = Rng::ForStream(shard_seed, index);
+  return r.Next();
+}
+
+// A striker and a goalie playing trials one after another.
+class TrialRunner {
+ public:
+  TrialRunner(const Params& params, const agent::StrategySpec& striker,
+              const agent::StrategySpec& goalie, const TrialSetup& setup)
+      : params_(params),
+        setup_(setup),
+        striker_(agent::MakeAgent(params, striker)),
+        goalie_(agent::MakeAgent(params, goalie)) {}
+
+  // Runs the trial seeded seed from world time start_time for at most budget cycles; false if
+  // the budget ran out first (the trial is then not counted). used receives the cycles.
+  bool Run(std::uint64_t seed, int start_time, std::int64_t budget, CycleObserver* observer,
+           TrialRecord* rec, std::int64_t* used) {
+    // a fresh world per trial, so a trial replays from its seed alone (the clock and the score
+    // run on, for game logs)
+    World& w = world_;
+    const auto score = w.score;
+    w = MakeWorld(params_, seed);
+    w.score = score;
+    AddPlayer(params_, w, Side::kLeft, 9, false, {0.0, 0.0}, 0.0);
+    AddPlayer(params_, w, Side::kRight, 1, true, {50.0, 0.0}, 180.0);
+    w.time = start_time;
+    StartTrial(params_, setup_, w);
+    striker_->Reset();
+    goalie_->Reset();
+    TrialTracker tracker;
+    tracker.Begin(w, seed);
+    Commands cmds{};
+    *used = 0;
+    while (*used < budget) {
+      agent::UpdateExactBelief(w, kStriker, bs_);
+      agent::UpdateExactBelief(w, kGoalie, bg_);
+      cmds[kStriker] = striker_->Act(params_, bs_);
+      cmds[kGoalie] = goalie_->Act(params_, bg_);
+      const Events ev = Step(params_, w, cmds);
+      ++*used;
+      if (observer != nullptr) observer->OnCycle(w);
+      if (tracker.Observe(params_, setup_, w, ev, *striker_)) {
+        *rec = tracker.rec();
+        return true;
+      }
+    }
+    return false;
+  }
+  const World& world() const { return world_; }
+
+ private:
+  const Params& params_;
+  const TrialSetup& setup_;
+  std::unique_ptr<agent::Agent> striker_, goalie_;
+  World world_;
+  agent::Belief bs_, bg_;  // kept across cycles: only what changes is updated
+};
+
+// a trial's fingerprint
+std::uint64_t TrialHash(const TrialRecord& r) {
+  std::uint64_t h = static_cast<std::uint64_t>(r.cause) | (std::uint64_t(r.cycles) << 8) |
+                    (std::uint64_t(r.decision_cycle + 1) << 24) | (std::uint64_t(r.kicks) << 40);
+  std::uint64_t bits = 0;
+  static_assert(sizeof(bits) == sizeof(r.shot_speed));
+  std::memcpy(&bits, &r.shot_speed, sizeof bits);
+  return PairingResult::CombineHash(h, bits);
+}
+
+}  // namespace
+
+std::string_view CauseName(Cause c) {
+  switch (c) {
+    case Cause::kGoal:
+      return "goal";
+    case Cause::kCaughtBeforeShot:
+      return "caught_before_shot";
+    case Cause::kCaughtFromShot:
+      return "caught_from_shot";
+    case Cause::kCaughtAfterRebound:
+      return "caught_after_rebound";
+    case Cause::kWide:
+      return "wide";
+    case Cause::kPost:
+      return "post";
+    case Cause::kOutOfPlay:
+      return "out_of_play";
+    case Cause::kTimeout:
+      return "timeout";
+  }
+  return "?";
+}
+
+Outcome OutcomeOf(Cause c) {
+  switch (c) {
+    case Cause::kGoal:
+      return Outcome::kGoal;
+    case Cause::kCaughtBeforeShot:
+    case Cause::kCaughtFromShot:
+    case Cause::kCaughtAfterRebound:
+      return Outcome::kCaught;
+    case Cause::kWide:
+    case Cause::kPost:
+    case Cause::kOutOfPlay:
+      return Outcome::kMissed;
+    case Cause::kTimeout:
+      return Outcome::kTimeout;
+  }
+  return Outcome::kTimeout;
+}
+
+std::string_view OutcomeName(Outcome o) {
+  switch (o) {
+    case Outcome::kGoal:
+      return "goal";
+    case Outcome::kCaught:
+      return "caught";
+    case Outcome::kMissed:
+      return "missed";
+    case Outcome::kTimeout:
+      return "timeout";
+  }
+  return "?";
+}
+
+int MarginBin(double m) {
+  if (!std::isfinite(m)) return kMarginBins - 1;
+  const double r = std::round(m);
+  if (r <= kMarginBinMin) return 0;
+  if (r >= kMarginBinMax) return kMarginBinMax - kMarginBinMin;
+  return static_cast<int>(r) - kMarginBinMin;
 }
 
 PairingResult RunPairing(const Params& params, const agent::StrategySpec& striker_spec,
                          const agent::StrategySpec& goalie_spec, std::int64_t budget,
-                         std::uint64_t seed, const TrialSetup& setup, CycleObserver* observer) {
+                         std::uint64_t seed, const TrialSetup& setup, CycleObserver* observer,
+                         std::vector<TrialRecord>* trials) {
   PairingResult r;
   r.striker = striker_spec;
   r.goalie = goalie_spec;
   r.seed = seed;
-  World w = MakeWorld(params, seed);
-  w.play_mode = PlayMode::kPlayOn;
-  AddPlayer(params, w, Side::kLeft, 9, false, {0.0, 0.0}, 0.0);
-  AddPlayer(params, w, Side::kRight, 1, true, {50.0, 0.0}, 180.0);
-  const auto striker = agent::MakeAgent(params, striker_spec);
-  const auto goalie = agent::MakeAgent(params, goalie_spec);
-  StartTrial(params, setup, w);
-  Commands cmds{};
-  agent::Belief bs, bg;  // kept across cycles: only what changes is updated
-  int trial_cycles = 0;
-  for (std::int64_t c = 0; c < budget; ++c) {
-    agent::UpdateExactBelief(w, kStriker, bs);
-    agent::UpdateExactBelief(w, kGoalie, bg);
-    cmds[kStriker] = striker->Act(params, bs);
-    cmds[kGoalie] = goalie->Act(params, bg);
-    const Events ev = Step(params, w, cmds);
-    ++r.cycles;
-    ++trial_cycles;
-    if (observer != nullptr) observer->OnCycle(w);
-    Outcome outcome;
-    if (ev.goal == Side::kLeft) {
-      outcome = Outcome::kGoal;
-    } else if (w.ball_catcher == kGoalie) {
-      outcome = Outcome::kCaught;
-    } else if (w.play_mode != PlayMode::kPlayOn) {
-      outcome = Outcome::kMissed;
-    } else if (trial_cycles >= setup.trial_cycle_limit) {
-      outcome = Outcome::kTimeout;
-    } else {
-      continue;
-    }
-    // the trial is over: count it, then the trainer sets up the next one
+  TrialRunner runner(params, striker_spec, goalie_spec, setup);
+  std::int64_t c = 0;
+  int time = 0;
+  for (std::uint32_t index = 0; c < budget; ++index) {
+    TrialRecord rec;
+    std::int64_t used = 0;
+    const bool done = runner.Run(TrialSeed(seed, index), time, budget - c, observer, &rec, &used);
+    c += used;
+    r.cycles += used;
+    time = runner.world().time;
+    if (!done) break;  // cut off by the end of the budget: not counted
+    rec.index = index;
     ++r.attempts;
-    switch (outcome) {
+    switch (OutcomeOf(rec.cause)) {
       case Outcome::kGoal:
         ++r.goals;
         break;
@@ -101,17 +289,34 @@ PairingResult RunPairing(const Params& params, const agent::StrategySpec& strike
         ++r.timeouts;
         break;
     }
-    if (const auto shot = striker->shot()) {
+    ++r.causes[static_cast<int>(rec.cause)];
+    if (rec.shot) {
       ++r.shots;
-      r.shot_distance_sum += shot->goal_distance;
+      r.shot_distance_sum += rec.decision_distance;
+      const int bin = MarginBin(rec.shot_margin);
+      ++r.margin_shots[bin];
+      if (rec.cause == Cause::kGoal) ++r.margin_goals[bin];
     }
-    if (observer != nullptr) observer->OnTrialEnd(outcome);
-    StartTrial(params, setup, w);
-    striker->Reset();
-    goalie->Reset();
-    trial_cycles = 0;
+    r.trial_hash = PairingResult::CombineHash(r.trial_hash, TrialHash(rec));
+    if (observer != nullptr) observer->OnTrialEnd(rec);
+    if (trials != nullptr) trials->push_back(rec);
+    // the trainer's pause before the next trial: nothing moves (the budget runs on)
+    const std::int64_t pause = std::min<std::int64_t>(setup.reset_cycles, budget - c);
+    c += pause;
+    r.cycles += pause;
+    time += static_cast<int>(pause);
   }
   return r;
+}
+
+TrialRecord ReplayTrial(const Params& params, const agent::StrategySpec& striker,
+                        const agent::StrategySpec& goalie, std::uint64_t trial_seed,
+                        int start_time, const TrialSetup& setup, CycleObserver* observer) {
+  TrialRunner runner(params, striker, goalie, setup);
+  TrialRecord rec;
+  std::int64_t used = 0;
+  runner.Run(trial_seed, start_time, setup.trial_cycle_limit, observer, &rec, &used);
+  return rec;
 }
 
 std::uint64_t ShardSeed(std::uint64_t study_seed, std::size_t cell, std::uint64_t shard) {
@@ -123,6 +328,7 @@ StudyResult RunStudy(const StudyConfig& cfg) {
   const auto t0 = std::chrono::steady_clock::now();
   struct Work {
     std::size_t cell;
+    std::uint64_t shard;
     std::int64_t budget;
     std::uint64_t seed;
   };
@@ -135,11 +341,12 @@ StudyResult RunStudy(const StudyConfig& cfg) {
     for (std::uint64_t k = 0; left > 0; ++k) {
       const std::int64_t b = std::min(left, shard);
       // seed of (study seed, cell, shard): independent of how the work is scheduled
-      work.push_back({i, b, ShardSeed(cfg.seed, i, k)});
+      work.push_back({i, k, b, ShardSeed(cfg.seed, i, k)});
       left -= b;
     }
   }
   std::vector<PairingResult> parts(work.size());
+  std::vector<std::vector<TrialRecord>> part_trials(cfg.keep_trials ? work.size() : 0);
   std::atomic<std::size_t> next{0};
   std::atomic<std::int64_t> done{0};
   const std::int64_t total = cfg.cycles_per_pairing * static_cast<std::int64_t>(cells);
@@ -149,7 +356,14 @@ StudyResult RunStudy(const StudyConfig& cfg) {
       if (w >= work.size()) return;
       const Work& item = work[w];
       parts[w] = RunPairing(cfg.params, cfg.strikers[item.cell / ng], cfg.goalies[item.cell % ng],
-                            item.budget, item.seed, cfg.setup);
+                            item.budget, item.seed, cfg.setup, nullptr,
+                            cfg.keep_trials ? &part_trials[w] : nullptr);
+      if (cfg.keep_trials) {
+        for (TrialRecord& t : part_trials[w]) {
+          t.cell = static_cast<std::uint32_t>(item.cell);
+          t.shard = static_cast<std::uint32_t>(item.shard);
+        }
+      }
       done += item.budget;
     }
   };
@@ -180,6 +394,12 @@ StudyResult RunStudy(const StudyConfig& cfg) {
     out.cells[i].seed = cfg.seed;
   }
   for (std::size_t w = 0; w < work.size(); ++w) out.cells[work[w].cell].Add(parts[w]);
+  if (cfg.keep_trials) {
+    std::size_t n = 0;
+    for (const auto& t : part_trials) n += t.size();
+    out.trials.reserve(n);
+    for (const auto& t : part_trials) out.trials.insert(out.trials.end(), t.begin(), t.end());
+  }
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
 }

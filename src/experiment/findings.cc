@@ -1,8 +1,13 @@
 #include "imbbop/experiment/findings.h"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <stdexcept>
+#include <utility>
+
+#include <fmt/format.h>
 
 #include "imbbop/experiment/stats.h"
 
@@ -31,55 +36,209 @@ class Grid {
   std::map<std::pair<std::string, std::string>, const PairingResult*> cells_;
 };
 
-// one comparison a vs b at goalie g
-struct Cmp {
-  std::string a, b, g;
-  double ra = 0, rb = 0, p = 1, p_holm = 1;
-};
+const std::vector<std::string> kGoalies = {"g1", "g2", "g3"};
 
 std::string Pct(double r) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f%%", 100.0 * r);
-  return buf;
+  return fmt::format("{:.1f}%", 100.0 * r);
 }
 
 std::string Pv(double p) {
-  char buf[32];
   if (p < 1e-300) return "<1e-300";
-  if (p < 1e-4) {
-    std::snprintf(buf, sizeof buf, "%.1e", p);
-  } else {
-    std::snprintf(buf, sizeof buf, "%.4f", p);
-  }
-  return buf;
+  return p < 1e-4 ? fmt::format("{:.1e}", p) : fmt::format("{:.4f}", p);
 }
 
-std::vector<Cmp> Compare(
-    const Grid& grid, const std::vector<std::tuple<std::string, std::string, std::string>>& pairs) {
-  std::vector<Cmp> out;
+// percentage points, signed
+std::string Pts(double d) {
+  return fmt::format("{:+.1f}", 100.0 * d);
+}
+
+// a against b (their cells), untested
+Comparison Make(const PairingResult& a, const PairingResult& b) {
+  Comparison c;
+  c.a = a.striker.Label();
+  c.b = b.striker.Label();
+  c.goalie = a.goalie.Label();
+  c.goals_a = a.goals;
+  c.attempts_a = a.attempts;
+  c.goals_b = b.goals;
+  c.attempts_b = b.attempts;
+  c.rate_a = a.goal_rate();
+  c.rate_b = b.goal_rate();
+  if (IdenticalTrials(a, b)) {
+    c.relation = Relation::kIdenticalTrials;
+  } else {
+    c.p = FisherExactTwoSided(a.goals, a.attempts, b.goals, b.attempts);
+  }
+  return c;
+}
+
+// Holm over the family's tested comparisons (identical-trial ones are not tested), then each
+// relation at alpha
+void Test(std::vector<Comparison>& family, double alpha) {
   std::vector<double> ps;
-  for (const auto& [a, b, g] : pairs) {
-    const PairingResult& ca = grid.at(a, g);
-    const PairingResult& cb = grid.at(b, g);
-    Cmp c{a,
-          b,
-          g,
-          ca.goal_rate(),
-          cb.goal_rate(),
-          FisherExactTwoSided(ca.goals, ca.attempts, cb.goals, cb.attempts),
-          1.0};
-    ps.push_back(c.p);
-    out.push_back(c);
+  for (const Comparison& c : family) {
+    if (c.relation != Relation::kIdenticalTrials) ps.push_back(c.p);
   }
   const std::vector<double> adj = HolmAdjust(ps);
-  for (std::size_t i = 0; i < out.size(); ++i) out[i].p_holm = adj[i];
+  std::size_t k = 0;
+  for (Comparison& c : family) {
+    if (c.relation == Relation::kIdenticalTrials) continue;
+    c.p_holm = adj[k++];
+    c.relation = c.p_holm >= alpha     ? Relation::kNoDifference
+                 : c.rate_a > c.rate_b ? Relation::kBetter
+                                       : Relation::kWorse;
+  }
+}
+
+std::size_t Tested(const std::vector<Comparison>& family) {
+  return static_cast<std::size_t>(std::count_if(family.begin(), family.end(), [](const auto& c) {
+    return c.relation != Relation::kIdenticalTrials;
+  }));
+}
+
+// the evidence lines and identical-trial notes of f from its comparisons
+void Render(Finding& f, const std::string& excluded_from) {
+  f.evidence.clear();
+  for (const Comparison& c : f.comparisons) f.evidence.push_back(ComparisonText(c));
+  for (const Comparison& c : f.context) f.evidence.push_back("(context) " + ComparisonText(c));
+  for (const Comparison& c : f.comparisons) {
+    if (c.relation != Relation::kIdenticalTrials) continue;
+    f.notes.push_back(fmt::format(
+        "{}: {} and {} played identical trials (same decisions, {}/{} each): not a tie by "
+        "chance; excluded from {}",
+        c.goalie, c.a, c.b, c.goals_a, c.attempts_a, excluded_from));
+  }
+}
+
+std::vector<Comparison> S1AgainstOthers(const Grid& grid) {
+  std::vector<Comparison> out;
+  for (const std::string& g : kGoalies) {
+    for (const char* s : {"s2", "s3", "s4", "s5"})
+      out.push_back(Make(grid.at("s1", g), grid.at(s, g)));
+  }
   return out;
 }
 
-std::string Line(const Cmp& c, double alpha) {
-  const char* rel = c.p_holm < alpha ? (c.ra > c.rb ? ">" : "<") : "~";
-  return c.g + ": " + c.a + " " + Pct(c.ra) + " " + rel + " " + c.b + " " + Pct(c.rb) +
-         " (Fisher p = " + Pv(c.p) + ", Holm p = " + Pv(c.p_holm) + ")";
+Finding Strict1(const Grid& grid, const FindingOptions& opt) {
+  Finding f;
+  f.id = "1";
+  f.claim =
+      "When using both models (strategy 1), the striker performs consistently better than in "
+      "all other cases regardless of the goalie's strategy.";
+  f.test = fmt::format(
+      "strict reading: s1 against each of s2..s5 at each goalie, two-sided Fisher exact tests, "
+      "Holm-adjusted (alpha = {:g}); pairs that played identical trials are not tested and are "
+      "excluded from the requirement; supported if s1 is significantly better in every other "
+      "comparison, contradicted if any other strategy is significantly better than s1 somewhere.",
+      opt.alpha);
+  f.comparisons = S1AgainstOthers(grid);
+  Test(f.comparisons, opt.alpha);
+  bool all_better = Tested(f.comparisons) > 0, any_worse = false;
+  for (Comparison& c : f.comparisons) {
+    if (c.relation == Relation::kIdenticalTrials) continue;
+    all_better = all_better && c.relation == Relation::kBetter;
+    any_worse = any_worse || c.relation == Relation::kWorse;
+    c.against = c.relation == Relation::kWorse;
+  }
+  f.verdict = any_worse    ? Verdict::kContradicted
+              : all_better ? Verdict::kSupported
+                           : Verdict::kNotSignificant;
+  Render(f, "the \"significantly better\" requirement");
+  return f;
+}
+
+Finding TieAware1(const Grid& grid, const FindingOptions& opt) {
+  Finding f;
+  f.id = "1-tie-aware";
+  f.claim =
+      "Strategy 1 is never worse than any other strategy, whatever the goalie (the claim read "
+      "with ties allowed).";
+  f.comparisons = S1AgainstOthers(grid);
+  Test(f.comparisons, opt.alpha);
+  const std::size_t m = std::max<std::size_t>(1, Tested(f.comparisons));
+  const double z_ni = NormalQuantile(1.0 - opt.alpha);
+  const double z_inf = NormalQuantile(1.0 - opt.alpha / static_cast<double>(m));
+  f.test = fmt::format(
+      "tie-aware reading, non-inferiority margin delta = {:g} percentage points: for s1 against "
+      "each of s2..s5 at each goalie, Newcombe's hybrid score interval of the difference of goal "
+      "rates (s1 minus the other). s1 is non-inferior where the one-sided {:g}% lower bound "
+      "exceeds -delta, and inferior where the one-sided upper bound, Bonferroni-adjusted over "
+      "the {} tested comparisons, is below -delta. Supported if s1 is non-inferior in every "
+      "comparison (an intersection-union test: level alpha = {:g} without adjustment), "
+      "contradicted if it is inferior in any, else not significant. Pairs that played identical "
+      "trials have a difference of exactly 0 and count as non-inferior.",
+      100.0 * opt.delta, 100.0 * (1.0 - opt.alpha), m, opt.alpha);
+  bool all_ni = true, any_inf = false;
+  for (Comparison& c : f.comparisons) {
+    c.delta = opt.delta;
+    if (c.relation == Relation::kIdenticalTrials) {
+      c.diff_lo = c.diff_hi = 0.0;
+      c.non_inferior = true;
+      continue;
+    }
+    c.diff_lo = NewcombeDifference(c.goals_a, c.attempts_a, c.goals_b, c.attempts_b, z_ni).lo;
+    c.diff_hi = NewcombeDifference(c.goals_a, c.attempts_a, c.goals_b, c.attempts_b, z_inf).hi;
+    c.non_inferior = c.diff_lo > -opt.delta;
+    c.inferior = c.diff_hi < -opt.delta;
+    c.against = c.inferior;
+    all_ni = all_ni && c.non_inferior;
+    any_inf = any_inf || c.inferior;
+  }
+  f.verdict = any_inf  ? Verdict::kContradicted
+              : all_ni ? Verdict::kSupported
+                       : Verdict::kNotSignificant;
+  Render(f, "the test (non-inferior by construction)");
+  return f;
+}
+
+Finding Single2(const Grid& grid, const FindingOptions& opt) {
+  Finding f;
+  f.id = "2";
+  f.claim =
+      "When using only one of the models (strategies 2, 3), the results are sometimes worse "
+      "than shooting based just on distance (strategies 4, 5).";
+  f.test = fmt::format(
+      "each of s2, s3 against each of s4, s5 at each goalie: two-sided Fisher exact tests, "
+      "Holm-adjusted (alpha = {:g}; identical-trial pairs not tested); supported if some "
+      "single-model strategy is significantly worse than some distance strategy, contradicted "
+      "if it is significantly better in every tested comparison.",
+      opt.alpha);
+  for (const std::string& g : kGoalies) {
+    for (const char* m : {"s2", "s3"}) {
+      for (const char* d : {"s4", "s5"})
+        f.comparisons.push_back(Make(grid.at(m, g), grid.at(d, g)));
+    }
+  }
+  Test(f.comparisons, opt.alpha);
+  bool some_worse = false, all_better = Tested(f.comparisons) > 0;
+  for (Comparison& c : f.comparisons) {
+    if (c.relation == Relation::kIdenticalTrials) continue;
+    some_worse = some_worse || c.relation == Relation::kWorse;
+    all_better = all_better && c.relation == Relation::kBetter;
+    c.against = c.relation == Relation::kBetter;
+  }
+  f.verdict = some_worse   ? Verdict::kSupported
+              : all_better ? Verdict::kContradicted
+                           : Verdict::kNotSignificant;
+  Render(f, "the \"significantly better\" requirement");
+  return f;
+}
+
+// s4 vs s5 at each goalie, as context for finding 3
+std::vector<Comparison> S4S5(const Grid& grid, const FindingOptions& opt) {
+  std::vector<Comparison> out;
+  for (const std::string& g : kGoalies) out.push_back(Make(grid.at("s4", g), grid.at("s5", g)));
+  Test(out, opt.alpha);
+  return out;
+}
+
+void CheckShape(const StudyConfig& config, const StudyResult& result) {
+  if (result.cells.size() != config.strikers.size() * config.goalies.size() ||
+      config.strikers.empty()) {
+    throw std::invalid_argument(
+        fmt::format("sweep result has {} cells, the config {} strikers x {} goalies",
+                    result.cells.size(), config.strikers.size(), config.goalies.size()));
+  }
 }
 
 }  // namespace
@@ -92,90 +251,208 @@ std::string VerdictName(Verdict v) {
       return "contradicted";
     case Verdict::kNotSignificant:
       return "not significant";
+    case Verdict::kNotTested:
+      return "not tested";
   }
   return "?";
 }
 
-std::vector<Finding> EvaluateFindings(const StudyResult& result, double alpha) {
-  const Grid grid(result);
-  const std::vector<std::string> goalies = {"g1", "g2", "g3"};
-  std::vector<Finding> out;
+std::string RelationName(Relation r) {
+  switch (r) {
+    case Relation::kBetter:
+      return "better";
+    case Relation::kWorse:
+      return "worse";
+    case Relation::kNoDifference:
+      return "no significant difference";
+    case Relation::kIdenticalTrials:
+      return "identical trials (same decisions)";
+  }
+  return "?";
+}
 
-  {  // 1. strategy 1 best against every goalie
-    Finding f;
-    f.claim =
-        "When using both models (strategy 1), the striker performs consistently better "
-        "than in all other cases regardless of the goalie's strategy.";
-    f.test =
-        "s1 against each of s2..s5 at each goalie: 12 Fisher exact tests, Holm-adjusted; "
-        "supported if s1 is significantly better in all 12, contradicted if any other "
-        "strategy is significantly better than s1 somewhere.";
-    std::vector<std::tuple<std::string, std::string, std::string>> pairs;
-    for (const auto& g : goalies) {
-      for (const char* s : {"s2", "s3", "s4", "s5"}) pairs.emplace_back("s1", s, g);
-    }
-    const auto cmps = Compare(grid, pairs);
-    bool all_better = true, any_worse = false;
-    for (const Cmp& c : cmps) {
-      const bool sig = c.p_holm < alpha;
-      all_better = all_better && sig && c.ra > c.rb;
-      any_worse = any_worse || (sig && c.ra < c.rb);
-      f.evidence.push_back(Line(c, alpha));
-    }
-    f.verdict = any_worse    ? Verdict::kContradicted
-                : all_better ? Verdict::kSupported
-                             : Verdict::kNotSignificant;
-    out.push_back(f);
+bool IdenticalTrials(const PairingResult& a, const PairingResult& b) {
+  return a.trial_hash != 0 && a.trial_hash == b.trial_hash && a.attempts == b.attempts &&
+         a.goals == b.goals && a.causes == b.causes;
+}
+
+std::string ComparisonText(const Comparison& c) {
+  if (c.relation == Relation::kIdenticalTrials) {
+    return fmt::format("{}: {} {} = {} {}: identical trials (same decisions), not tested", c.goalie,
+                       c.a, Pct(c.rate_a), c.b, Pct(c.rate_b));
   }
-  {  // 2. a single model sometimes worse than a distance threshold
-    Finding f;
-    f.claim =
-        "When using only one of the models (strategies 2, 3), the results are sometimes "
-        "worse than shooting based just on distance (strategies 4, 5).";
-    f.test =
-        "each of s2, s3 against each of s4, s5 at each goalie: 12 Fisher exact tests, "
-        "Holm-adjusted; supported if some single-model strategy is significantly worse "
-        "than some distance strategy, contradicted if it is significantly better in all 12.";
-    std::vector<std::tuple<std::string, std::string, std::string>> pairs;
-    for (const auto& g : goalies) {
-      for (const char* m : {"s2", "s3"}) {
-        for (const char* d : {"s4", "s5"}) pairs.emplace_back(m, d, g);
+  const char* rel = c.relation == Relation::kBetter  ? ">"
+                    : c.relation == Relation::kWorse ? "<"
+                                                     : "~";
+  std::string out = fmt::format("{}: {} {} {} {} {} (Fisher p = {}, Holm p = {})", c.goalie, c.a,
+                                Pct(c.rate_a), rel, c.b, Pct(c.rate_b), Pv(c.p), Pv(c.p_holm));
+  if (c.delta > 0.0) {
+    out += fmt::format("; difference {} points, bounds [{}, {}] against -{:g}: {}",
+                       Pts(c.rate_a - c.rate_b), Pts(c.diff_lo), Pts(c.diff_hi), 100.0 * c.delta,
+                       c.non_inferior ? "non-inferior"
+                       : c.inferior   ? "inferior"
+                                      : "inconclusive");
+  }
+  return out;
+}
+
+std::vector<Finding> EvaluateFindings(const StudyResult& result, const FindingOptions& opt) {
+  const Grid grid(result);
+  std::vector<Finding> out;
+  out.push_back(Strict1(grid, opt));
+  out.push_back(TieAware1(grid, opt));
+  out.push_back(Single2(grid, opt));
+  Finding f;
+  f.id = "3";
+  f.claim =
+      "For any particular goalie strategy some distance threshold performs well; which one "
+      "depends on the goalie's strategy.";
+  f.test =
+      "judged on a sweep of distance thresholds, which was not run for this study; s4 (17 m) "
+      "against s5 (25 m) is shown as context only (two thresholds cannot show which is best).";
+  f.verdict = Verdict::kNotTested;
+  f.context = S4S5(grid, opt);
+  Render(f, "");
+  out.push_back(std::move(f));
+  return out;
+}
+
+std::vector<Finding> EvaluateFindings(const StudyResult& result, const StudyConfig& sweep_config,
+                                      const StudyResult& sweep, const FindingOptions& opt) {
+  std::vector<Finding> out = EvaluateFindings(result, opt);
+  Finding f = EvaluateThresholdFinding(sweep_config, sweep, opt);
+  f.context = std::move(out.back().context);
+  for (const Comparison& c : f.context) f.evidence.push_back("(context) " + ComparisonText(c));
+  out.back() = std::move(f);
+  return out;
+}
+
+std::vector<BestThreshold> BestPerGoalie(const StudyConfig& config, const StudyResult& result) {
+  CheckShape(config, result);
+  const std::size_t ng = config.goalies.size();
+  std::vector<BestThreshold> out;
+  for (std::size_t g = 0; g < ng; ++g) {
+    BestThreshold b{g, 0, result.cells[g].goal_rate()};
+    for (std::size_t s = 1; s < config.strikers.size(); ++s) {
+      const double r = result.cells[s * ng + g].goal_rate();
+      if (r > b.rate) b = {g, s, r};
+    }
+    out.push_back(b);
+  }
+  return out;
+}
+
+Finding EvaluateThresholdFinding(const StudyConfig& config, const StudyResult& result,
+                                 const FindingOptions& opt) {
+  CheckShape(config, result);
+  const std::size_t ng = config.goalies.size();
+  if (ng < 2) throw std::invalid_argument("finding 3 needs a sweep against 2 or more goalies");
+  const std::vector<BestThreshold> best = BestPerGoalie(config, result);
+  Finding f;
+  f.id = "3";
+  f.claim =
+      "For any particular goalie strategy some distance threshold performs well; which one "
+      "depends on the goalie's strategy.";
+  f.test = fmt::format(
+      "on the sweep of {} distance thresholds: each goalie's best threshold (highest goal "
+      "rate) against each different best threshold of the other goalies, at that goalie, two-sided "
+      "Fisher exact tests Holm-adjusted over all such pairs (alpha = {:g}); supported if the "
+      "best threshold differs between goalies and at every goalie its best is significantly "
+      "better there than some other goalie's best, contradicted if one threshold is best for "
+      "every goalie, else not significant.",
+      config.strikers.size(), opt.alpha);
+  for (std::size_t a = 0; a < ng; ++a) {
+    // each other best threshold once (two goalies may share one)
+    std::vector<std::size_t> seen;
+    for (std::size_t b = 0; b < ng; ++b) {
+      const std::size_t other = best[b].striker;
+      if (other == best[a].striker || std::count(seen.begin(), seen.end(), other) > 0) continue;
+      seen.push_back(other);
+      f.comparisons.push_back(
+          Make(result.cells[best[a].striker * ng + a], result.cells[other * ng + a]));
+    }
+  }
+  for (const BestThreshold& b : best) {
+    f.notes.push_back(fmt::format("against {} the best threshold is {} ({})",
+                                  config.goalies[b.goalie].Label(),
+                                  config.strikers[b.striker].Label(), Pct(b.rate)));
+  }
+  if (f.comparisons.empty()) {
+    f.verdict = Verdict::kContradicted;
+    f.notes.push_back(fmt::format("{} is the best threshold against every goalie",
+                                  config.strikers[best[0].striker].Label()));
+  } else {
+    Test(f.comparisons, opt.alpha);
+    bool every = true;
+    for (std::size_t a = 0; a < ng; ++a) {
+      const std::string g = config.goalies[a].Label();
+      bool some = false;
+      for (const Comparison& c : f.comparisons) {
+        some = some || (c.goalie == g && c.relation == Relation::kBetter);
       }
+      every = every && some;
     }
-    const auto cmps = Compare(grid, pairs);
-    bool some_worse = false, all_better = true;
-    for (const Cmp& c : cmps) {
-      const bool sig = c.p_holm < alpha;
-      some_worse = some_worse || (sig && c.ra < c.rb);
-      all_better = all_better && sig && c.ra > c.rb;
-      f.evidence.push_back(Line(c, alpha));
-    }
-    f.verdict = some_worse   ? Verdict::kSupported
-                : all_better ? Verdict::kContradicted
-                             : Verdict::kNotSignificant;
-    out.push_back(f);
+    f.verdict = every ? Verdict::kSupported : Verdict::kNotSignificant;
   }
-  {  // 3. the best distance threshold depends on the goalie
-    Finding f;
-    f.claim =
-        "For any particular goalie strategy some distance threshold performs well; which "
-        "one depends on the goalie's strategy.";
-    f.test =
-        "s4 (17 m) against s5 (25 m) at each goalie: 3 Fisher exact tests, Holm-adjusted; "
-        "supported if each is significantly better at some goalie, contradicted if the "
-        "same one is significantly better at all three.";
-    std::vector<std::tuple<std::string, std::string, std::string>> pairs;
-    for (const auto& g : goalies) pairs.emplace_back("s4", "s5", g);
-    const auto cmps = Compare(grid, pairs);
-    int s4_better = 0, s5_better = 0;
-    for (const Cmp& c : cmps) {
-      if (c.p_holm < alpha) (c.ra > c.rb ? s4_better : s5_better) += 1;
-      f.evidence.push_back(Line(c, alpha));
+  for (Comparison& c : f.comparisons) c.against = c.relation == Relation::kWorse;
+  Render(f, "the requirement");
+  return f;
+}
+
+std::vector<ThresholdGrid> MarginStealGrids(const StudyConfig& config, const StudyResult& result,
+                                            const FindingOptions& opt) {
+  CheckShape(config, result);
+  std::vector<double> margins, steals;
+  for (const agent::StrategySpec& s : config.strikers) {
+    if (s.name != "imbbop" || !s.params.count("margin") || !s.params.count("steal")) {
+      throw std::invalid_argument("a margin x steal grid needs imbbop strikers, got " +
+                                  s.ToString());
     }
-    f.verdict = (s4_better > 0 && s5_better > 0)     ? Verdict::kSupported
-                : (s4_better == 3 || s5_better == 3) ? Verdict::kContradicted
-                                                     : Verdict::kNotSignificant;
-    out.push_back(f);
+    margins.push_back(s.params.at("margin"));
+    steals.push_back(s.params.at("steal"));
+  }
+  const auto unique = [](std::vector<double>& v) {
+    std::sort(v.begin(), v.end());
+    v.erase(std::unique(v.begin(), v.end()), v.end());
+  };
+  unique(margins);
+  unique(steals);
+  const std::size_t ng = config.goalies.size();
+  std::vector<ThresholdGrid> out;
+  std::vector<Comparison> family;  // the paper's cell against the best, one per goalie
+  for (std::size_t g = 0; g < ng; ++g) {
+    ThresholdGrid t;
+    t.goalie = config.goalies[g].Label();
+    t.margins = margins;
+    t.steals = steals;
+    t.cell.assign(margins.size() * steals.size(), -1);
+    for (std::size_t i = 0; i < config.strikers.size(); ++i) {
+      const auto& p = config.strikers[i].params;
+      const auto mi =
+          std::lower_bound(margins.begin(), margins.end(), p.at("margin")) - margins.begin();
+      const auto si =
+          std::lower_bound(steals.begin(), steals.end(), p.at("steal")) - steals.begin();
+      t.cell[static_cast<std::size_t>(mi) * steals.size() + static_cast<std::size_t>(si)] =
+          static_cast<int>(i);
+      if (result.cells[i * ng + g].goal_rate() > result.cells[t.best * ng + g].goal_rate()) {
+        t.best = i;
+      }
+      if (p.at("margin") == 1.0 && p.at("steal") == 6.0) t.paper = static_cast<int>(i);
+    }
+    if (t.paper >= 0) {
+      const PairingResult& pc = result.cells[static_cast<std::size_t>(t.paper) * ng + g];
+      const PairingResult& bc = result.cells[t.best * ng + g];
+      const Interval w = Wilson(bc.goals, bc.attempts);
+      t.paper_within_best_ci = pc.goal_rate() >= w.lo && pc.goal_rate() <= w.hi;
+      t.paper_vs_best = Make(pc, bc);
+      family.push_back(t.paper_vs_best);
+    }
+    out.push_back(std::move(t));
+  }
+  Test(family, opt.alpha);
+  std::size_t k = 0;
+  for (ThresholdGrid& t : out) {
+    if (t.paper >= 0) t.paper_vs_best = family[k++];
   }
   return out;
 }

@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -66,7 +67,75 @@ std::string CsvField(const std::string& s) {
   return out + '"';
 }
 
+// a calibration table as JSON: one object per bin
+json CalibrationJson(const std::vector<CalibrationRow>& rows) {
+  json out = json::array();
+  for (const CalibrationRow& r : rows) {
+    json e;
+    e["margin"] = r.label;
+    e["shots"] = r.shots;
+    e["goals"] = r.goals;
+    e["goal_rate"] = Num(r.rate);
+    e["wilson95"] = json::array({Num(r.wilson.lo), Num(r.wilson.hi)});
+    out.push_back(std::move(e));
+  }
+  return out;
+}
+
+std::vector<CalibrationRow> Rows(const std::array<int, kMarginBins>& shots,
+                                 const std::array<int, kMarginBins>& goals) {
+  std::vector<CalibrationRow> out;
+  for (int k = 0; k < kMarginBins; ++k) {
+    CalibrationRow r;
+    r.bin = k;
+    r.label = MarginBinLabel(k);
+    r.shots = shots[k];
+    r.goals = goals[k];
+    r.rate = r.shots > 0 ? static_cast<double>(r.goals) / r.shots : 0.0;
+    r.wilson = Wilson(r.goals, r.shots);
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
 }  // namespace
+
+std::string MarginBinLabel(int bin) {
+  if (bin < 0 || bin >= kMarginBins) {
+    throw std::invalid_argument(fmt::format("margin bin {} is not in 0..{}", bin, kMarginBins - 1));
+  }
+  if (bin == kMarginBins - 1) return "none";
+  if (bin == 0) return fmt::format("<={}", kMarginBinMin);
+  if (bin == kMarginBins - 2) return fmt::format(">={}", kMarginBinMax);
+  return fmt::format("{}", kMarginBinMin + bin);
+}
+
+std::vector<CalibrationRow> CalibrationOf(const PairingResult& cell) {
+  return Rows(cell.margin_shots, cell.margin_goals);
+}
+
+std::vector<GoalieCalibration> CalibrationByGoalie(const StudyConfig& config,
+                                                   const StudyResult& result) {
+  CheckShape(config, result);
+  const std::size_t ng = config.goalies.size();
+  std::vector<GoalieCalibration> out;
+  for (std::size_t g = 0; g < ng; ++g) {
+    std::array<int, kMarginBins> shots{}, goals{};
+    for (std::size_t i = 0; i < config.strikers.size(); ++i) {
+      const PairingResult& c = result.cells[i * ng + g];
+      for (int k = 0; k < kMarginBins; ++k) {
+        shots[k] += c.margin_shots[k];
+        goals[k] += c.margin_goals[k];
+      }
+    }
+    out.push_back({config.goalies[g], Rows(shots, goals)});
+  }
+  return out;
+}
+
+std::string TrialHashHex(std::uint64_t hash) {
+  return fmt::format("{:016x}", hash);
+}
 
 std::vector<StrikerComparison> CompareStrikers(const StudyConfig& config,
                                                const StudyResult& result) {
@@ -121,6 +190,7 @@ std::string StudyJson(const StudyConfig& config, const StudyResult& result, cons
   setup["goalie_depth"] = s.goalie_depth;
   setup["trial_cycle_limit"] = s.trial_cycle_limit;
   setup["recover_stamina"] = s.recover_stamina;
+  setup["reset_cycles"] = s.reset_cycles;
   setup["shard_cycles"] = s.shard_cycles;
   j["setup"] = std::move(setup);
 
@@ -157,9 +227,25 @@ std::string StudyJson(const StudyConfig& config, const StudyResult& result, cons
     e["mean_shot_distance_m"] = Num(c.mean_shot_distance());
     e["goal_rate"] = Num(c.goal_rate());
     e["wilson95"] = json::array({Num(w.lo), Num(w.hi)});
+    json causes;
+    for (int k = 0; k < kCauseCount; ++k)
+      causes[std::string(CauseName(static_cast<Cause>(k)))] = c.causes[k];
+    e["causes"] = std::move(causes);
+    e["calibration"] = CalibrationJson(CalibrationOf(c));
+    e["trial_hash"] = TrialHashHex(c.trial_hash);
     cells.push_back(std::move(e));
   }
   j["cells"] = std::move(cells);
+
+  json by_goalie = json::array();
+  for (const GoalieCalibration& g : CalibrationByGoalie(config, result)) {
+    json e;
+    e["goalie"] = g.goalie.Label();
+    e["goalie_spec"] = g.goalie.ToString();
+    e["calibration"] = CalibrationJson(g.rows);
+    by_goalie.push_back(std::move(e));
+  }
+  j["calibration_by_goalie"] = std::move(by_goalie);
 
   json comparisons = json::array();
   for (const StrikerComparison& c : CompareStrikers(config, result)) {
@@ -182,13 +268,17 @@ std::string StudyJson(const StudyConfig& config, const StudyResult& result, cons
 std::string StudyCsv(const StudyResult& result) {
   std::string out =
       "striker,goalie,cycles,attempts,goals,caught,missed,timeouts,goal_rate,wilson_lo,wilson_hi,"
-      "mean_shot_distance_m\n";
+      "mean_shot_distance_m";
+  for (int k = 0; k < kCauseCount; ++k) out += fmt::format(",{}", CauseName(static_cast<Cause>(k)));
+  out += '\n';
   for (const PairingResult& c : result.cells) {
     const Interval w = Wilson(c.goals, c.attempts);
     // {} prints a double in its shortest round-trip form
-    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}\n", CsvField(c.striker.Label()),
+    out += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{}", CsvField(c.striker.Label()),
                        CsvField(c.goalie.Label()), c.cycles, c.attempts, c.goals, c.caught,
                        c.missed, c.timeouts, c.goal_rate(), w.lo, w.hi, c.mean_shot_distance());
+    for (int k = 0; k < kCauseCount; ++k) out += fmt::format(",{}", c.causes[k]);
+    out += '\n';
   }
   return out;
 }
@@ -267,6 +357,65 @@ std::string StudyTable(const StudyConfig& c, const StudyResult& r) {
     out += '\n';
   }
   return out;
+}
+
+namespace {
+
+// rows of cells as aligned text: the first column left-aligned, the others right-aligned
+std::string Align(const std::vector<std::vector<std::string>>& rows) {
+  std::vector<std::size_t> w;
+  for (const auto& r : rows) {
+    if (w.size() < r.size()) w.resize(r.size(), 0);
+    for (std::size_t k = 0; k < r.size(); ++k) w[k] = std::max(w[k], r[k].size());
+  }
+  std::string out;
+  for (const auto& r : rows) {
+    std::string line;
+    for (std::size_t k = 0; k < r.size(); ++k) {
+      line += k == 0 ? fmt::format("{:<{}}", r[k], w[k]) : fmt::format("  {:>{}}", r[k], w[k]);
+    }
+    while (!line.empty() && line.back() == ' ') line.pop_back();
+    out += line + '\n';
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string CauseTable(const StudyConfig& config, const StudyResult& result) {
+  CheckShape(config, result);
+  const std::size_t ng = config.goalies.size();
+  std::vector<std::vector<std::string>> rows;
+  rows.push_back({"striker", "goalie", "attempts"});
+  for (int k = 0; k < kCauseCount; ++k) rows[0].emplace_back(CauseName(static_cast<Cause>(k)));
+  for (std::size_t i = 0; i < result.cells.size(); ++i) {
+    const PairingResult& c = result.cells[i];
+    std::vector<std::string> r = {config.strikers[i / ng].Label(), config.goalies[i % ng].Label(),
+                                  fmt::format("{}", c.attempts)};
+    for (int k = 0; k < kCauseCount; ++k) r.push_back(fmt::format("{}", c.causes[k]));
+    rows.push_back(std::move(r));
+  }
+  return Align(rows);
+}
+
+std::string CalibrationTable(const StudyConfig& config, const StudyResult& result) {
+  const std::vector<GoalieCalibration> cal = CalibrationByGoalie(config, result);
+  std::vector<std::vector<std::string>> rows;
+  rows.push_back({"shot-margin"});
+  for (const GoalieCalibration& g : cal) rows[0].push_back(g.goalie.Label());
+  for (int k = 0; k < kMarginBins; ++k) {
+    bool any = false;
+    for (const GoalieCalibration& g : cal) any = any || g.rows[k].shots > 0;
+    if (!any) continue;
+    std::vector<std::string> r = {MarginBinLabel(k)};
+    for (const GoalieCalibration& g : cal) {
+      const CalibrationRow& c = g.rows[k];
+      r.push_back(c.shots > 0 ? fmt::format("{}/{} {:.1f}%", c.goals, c.shots, 100.0 * c.rate)
+                              : std::string("-"));
+    }
+    rows.push_back(std::move(r));
+  }
+  return Align(rows);
 }
 
 }  // namespace imbbop::experiment

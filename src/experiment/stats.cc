@@ -98,6 +98,18 @@ Interval Wilson(int successes, int trials, double z) {
   return out;
 }
 
+Interval NewcombeDifference(int s1, int n1, int s2, int n2, double z) {
+  const Interval w1 = Wilson(s1, n1, z);
+  const Interval w2 = Wilson(s2, n2, z);
+  if (n1 == 0 || n2 == 0) return {-1.0, 1.0};
+  const double p1 = static_cast<double>(s1) / n1;
+  const double p2 = static_cast<double>(s2) / n2;
+  const double d = p1 - p2;
+  const double lo = d - std::sqrt((p1 - w1.lo) * (p1 - w1.lo) + (w2.hi - p2) * (w2.hi - p2));
+  const double hi = d + std::sqrt((w1.hi - p1) * (w1.hi - p1) + (p2 - w2.lo) * (p2 - w2.lo));
+  return {std::max(-1.0, lo), std::min(1.0, hi)};
+}
+
 double NormalCdf(double x) {
   return 0.5 * std::erfc(-x / kSqrt2);
 }

@@ -17,183 +17,199 @@
 namespace imbbop::io {
 namespace {
 
-// server:: names that rcssserver 19 writes to server.conf but the simulator does not use
-// (every name in its server.conf that is not in Params::Table()).
-constexpr std::array<std::string_view, 133> kOtherServerNames = {
-    "audio_cut_dist",
-    "auto_mode",
-    "clang_advice_win",
-    "clang_define_win",
-    "clang_del_win",
-    "clang_info_win",
-    "clang_mess_delay",
-    "clang_mess_per_cycle",
-    "clang_meta_win",
-    "clang_rule_win",
-    "clang_win_size",
-    "coach",
-    "coach_msg_file",
-    "coach_port",
-    "coach_w_referee",
-    "connect_wait",
-    "control_radius",
-    "dist_noise_rate",
-    "extra_half_time",
-    "fixed_teamname_l",
-    "fixed_teamname_r",
-    "focus_dist_noise_rate",
-    "foul_cycles",
-    "foul_detect_probability",
-    "foul_exponent",
-    "freeform_send_period",
-    "freeform_wait_period",
-    "fullstate_l",
-    "fullstate_r",
-    "game_log_compression",
-    "game_log_dated",
-    "game_log_dir",
-    "game_log_fixed",
-    "game_log_fixed_name",
-    "game_log_version",
-    "game_logging",
-    "game_over_wait",
-    "golden_goal",
-    "hear_decay",
-    "hear_inc",
-    "hear_max",
-    "illegal_defense_dist_x",
-    "illegal_defense_duration",
-    "illegal_defense_number",
-    "illegal_defense_width",
-    "keepaway",
-    "keepaway_length",
-    "keepaway_log_dated",
-    "keepaway_log_dir",
-    "keepaway_log_fixed",
-    "keepaway_log_fixed_name",
-    "keepaway_logging",
-    "keepaway_start",
-    "keepaway_width",
-    "kick_rand_factor_l",
-    "kick_rand_factor_r",
-    "land_dist_noise_rate",
-    "land_focus_dist_noise_rate",
-    "landmark_file",
-    "log_date_format",
-    "log_times",
-    "max_back_tackle_power",
-    "max_goal_kicks",
-    "max_monitors",
-    "max_tackle_power",
-    "nr_extra_halfs",
-    "nr_normal_halfs",
-    "offside_active_area_size",
-    "offside_kick_margin",
-    "olcoach_port",
-    "old_coach_hear",
-    "pen_allow_mult_kicks",
-    "pen_before_setup_wait",
-    "pen_coach_moves_players",
-    "pen_dist_x",
-    "pen_max_extra_kicks",
-    "pen_max_goalie_dist_x",
-    "pen_nr_kicks",
-    "pen_random_winner",
-    "pen_ready_wait",
-    "pen_setup_wait",
-    "pen_taken_wait",
-    "penalty_shoot_outs",
-    "player_speed_max_min",
-    "point_to_ban",
-    "point_to_duration",
-    "port",
-    "prand_factor_l",
-    "prand_factor_r",
-    "profile",
-    "proper_goal_kicks",
-    "quantize_step",
-    "quantize_step_l",
-    "record_messages",
-    "recv_step",
-    "red_card_probability",
-    "say_coach_cnt_max",
-    "say_coach_msg_size",
-    "say_msg_size",
-    "send_comms",
-    "send_step",
-    "send_vi_step",
-    "sense_body_step",
-    "slow_down_factor",
-    "start_goal_l",
-    "start_goal_r",
-    "stopped_ball_vel",
-    "synch_micro_sleep",
-    "synch_mode",
-    "synch_offset",
-    "synch_see_offset",
-    "tackle_back_dist",
-    "tackle_cycles",
-    "tackle_dist",
-    "tackle_exponent",
-    "tackle_power_rate",
-    "tackle_rand_factor",
-    "tackle_width",
-    "team_actuator_noise",
-    "team_l_start",
-    "team_r_start",
-    "text_log_compression",
-    "text_log_dated",
-    "text_log_dir",
-    "text_log_fixed",
-    "text_log_fixed_name",
-    "text_logging",
-    "use_offside",
-    "verbose",
-    "version",
-    "wind_ang",
-    "wind_none",
-    "wind_random",
+// A key rcssserver 19 knows that the simulator does not use, with the value rcssserver 19
+// writes for it by default (tests/data/conf/server.conf and player.conf, as written).
+struct KnownKey {
+  std::string_view name;    // without the "server::" or "player::" prefix
+  std::string_view rcss19;  // rcssserver 19's default, as its .conf files write it
 };
 
-// player:: names that rcssserver 19 writes to player.conf (the simulator uses none of them).
-constexpr std::array<std::string_view, 30> kOtherPlayerNames = {
-    "allow_mult_default_type",
-    "catchable_area_l_stretch_max",
-    "catchable_area_l_stretch_min",
-    "dash_power_rate_delta_max",
-    "dash_power_rate_delta_min",
-    "effort_max_delta_factor",
-    "effort_min_delta_factor",
-    "extra_stamina_delta_max",
-    "extra_stamina_delta_min",
-    "foul_detect_probability_delta_factor",
-    "inertia_moment_delta_factor",
-    "kick_power_rate_delta_max",
-    "kick_power_rate_delta_min",
-    "kick_rand_delta_factor",
-    "kickable_margin_delta_max",
-    "kickable_margin_delta_min",
-    "new_dash_power_rate_delta_max",
-    "new_dash_power_rate_delta_min",
-    "new_stamina_inc_max_delta_factor",
-    "player_decay_delta_max",
-    "player_decay_delta_min",
-    "player_size_delta_factor",
-    "player_speed_max_delta_max",
-    "player_speed_max_delta_min",
-    "player_types",
-    "pt_max",
-    "random_seed",
-    "stamina_inc_max_delta_factor",
-    "subs_max",
-    "version",
-};
+// server:: names that rcssserver 19 writes to server.conf but the simulator does not use
+// (every name in its server.conf that is not in Params::Table()), with their defaults.
+constexpr std::array<KnownKey, 133> kOtherServerNames = {{
+    {"audio_cut_dist", "50"},
+    {"auto_mode", "false"},
+    {"clang_advice_win", "1"},
+    {"clang_define_win", "1"},
+    {"clang_del_win", "1"},
+    {"clang_info_win", "1"},
+    {"clang_mess_delay", "50"},
+    {"clang_mess_per_cycle", "1"},
+    {"clang_meta_win", "1"},
+    {"clang_rule_win", "1"},
+    {"clang_win_size", "300"},
+    {"coach", "false"},
+    {"coach_msg_file", "''"},
+    {"coach_port", "6001"},
+    {"coach_w_referee", "false"},
+    {"connect_wait", "300"},
+    {"control_radius", "2"},
+    {"dist_noise_rate", "0.0125"},
+    {"extra_half_time", "100"},
+    {"fixed_teamname_l", "''"},
+    {"fixed_teamname_r", "''"},
+    {"focus_dist_noise_rate", "0.0125"},
+    {"foul_cycles", "5"},
+    {"foul_detect_probability", "0.5"},
+    {"foul_exponent", "10"},
+    {"freeform_send_period", "20"},
+    {"freeform_wait_period", "600"},
+    {"fullstate_l", "false"},
+    {"fullstate_r", "false"},
+    {"game_log_compression", "0"},
+    {"game_log_dated", "true"},
+    {"game_log_dir", "'./'"},
+    {"game_log_fixed", "false"},
+    {"game_log_fixed_name", "'rcssserver'"},
+    {"game_log_version", "6"},
+    {"game_logging", "true"},
+    {"game_over_wait", "100"},
+    {"golden_goal", "false"},
+    {"hear_decay", "1"},
+    {"hear_inc", "1"},
+    {"hear_max", "1"},
+    {"illegal_defense_dist_x", "16.5"},
+    {"illegal_defense_duration", "20"},
+    {"illegal_defense_number", "0"},
+    {"illegal_defense_width", "40.32"},
+    {"keepaway", "false"},
+    {"keepaway_length", "20"},
+    {"keepaway_log_dated", "true"},
+    {"keepaway_log_dir", "'./'"},
+    {"keepaway_log_fixed", "false"},
+    {"keepaway_log_fixed_name", "'rcssserver'"},
+    {"keepaway_logging", "true"},
+    {"keepaway_start", "-1"},
+    {"keepaway_width", "20"},
+    {"kick_rand_factor_l", "1"},
+    {"kick_rand_factor_r", "1"},
+    {"land_dist_noise_rate", "0.00125"},
+    {"land_focus_dist_noise_rate", "0.00125"},
+    {"landmark_file", "'~/.rcssserver-landmark.xml'"},
+    {"log_date_format", "'%Y%m%d%H%M%S-'"},
+    {"log_times", "false"},
+    {"max_back_tackle_power", "0"},
+    {"max_goal_kicks", "3"},
+    {"max_monitors", "-1"},
+    {"max_tackle_power", "100"},
+    {"nr_extra_halfs", "2"},
+    {"nr_normal_halfs", "2"},
+    {"offside_active_area_size", "2.5"},
+    {"offside_kick_margin", "9.15"},
+    {"olcoach_port", "6002"},
+    {"old_coach_hear", "false"},
+    {"pen_allow_mult_kicks", "true"},
+    {"pen_before_setup_wait", "10"},
+    {"pen_coach_moves_players", "true"},
+    {"pen_dist_x", "42.5"},
+    {"pen_max_extra_kicks", "5"},
+    {"pen_max_goalie_dist_x", "14"},
+    {"pen_nr_kicks", "5"},
+    {"pen_random_winner", "false"},
+    {"pen_ready_wait", "10"},
+    {"pen_setup_wait", "70"},
+    {"pen_taken_wait", "150"},
+    {"penalty_shoot_outs", "true"},
+    {"player_speed_max_min", "0.75"},
+    {"point_to_ban", "5"},
+    {"point_to_duration", "20"},
+    {"port", "6000"},
+    {"prand_factor_l", "1"},
+    {"prand_factor_r", "1"},
+    {"profile", "false"},
+    {"proper_goal_kicks", "false"},
+    {"quantize_step", "0.1"},
+    {"quantize_step_l", "0.01"},
+    {"record_messages", "false"},
+    {"recv_step", "10"},
+    {"red_card_probability", "0"},
+    {"say_coach_cnt_max", "128"},
+    {"say_coach_msg_size", "128"},
+    {"say_msg_size", "10"},
+    {"send_comms", "false"},
+    {"send_step", "150"},
+    {"send_vi_step", "100"},
+    {"sense_body_step", "100"},
+    {"slow_down_factor", "1"},
+    {"start_goal_l", "0"},
+    {"start_goal_r", "0"},
+    {"stopped_ball_vel", "0.01"},
+    {"synch_micro_sleep", "1"},
+    {"synch_mode", "false"},
+    {"synch_offset", "60"},
+    {"synch_see_offset", "0"},
+    {"tackle_back_dist", "0"},
+    {"tackle_cycles", "10"},
+    {"tackle_dist", "2"},
+    {"tackle_exponent", "6"},
+    {"tackle_power_rate", "0.027"},
+    {"tackle_rand_factor", "2"},
+    {"tackle_width", "1.25"},
+    {"team_actuator_noise", "false"},
+    {"team_l_start", "''"},
+    {"team_r_start", "''"},
+    {"text_log_compression", "0"},
+    {"text_log_dated", "true"},
+    {"text_log_dir", "'./'"},
+    {"text_log_fixed", "false"},
+    {"text_log_fixed_name", "'rcssserver'"},
+    {"text_logging", "true"},
+    {"use_offside", "true"},
+    {"verbose", "false"},
+    {"version", "'19.0.0'"},
+    {"wind_ang", "0"},
+    {"wind_none", "false"},
+    {"wind_random", "false"},
+}};
+
+// player:: names that rcssserver 19 writes to player.conf (the simulator uses none of them),
+// with their defaults.
+constexpr std::array<KnownKey, 30> kOtherPlayerNames = {{
+    {"allow_mult_default_type", "false"},
+    {"catchable_area_l_stretch_max", "1.3"},
+    {"catchable_area_l_stretch_min", "1"},
+    {"dash_power_rate_delta_max", "0"},
+    {"dash_power_rate_delta_min", "0"},
+    {"effort_max_delta_factor", "-0.004"},
+    {"effort_min_delta_factor", "-0.004"},
+    {"extra_stamina_delta_max", "50"},
+    {"extra_stamina_delta_min", "0"},
+    {"foul_detect_probability_delta_factor", "0"},
+    {"inertia_moment_delta_factor", "25"},
+    {"kick_power_rate_delta_max", "0"},
+    {"kick_power_rate_delta_min", "0"},
+    {"kick_rand_delta_factor", "1"},
+    {"kickable_margin_delta_max", "0.1"},
+    {"kickable_margin_delta_min", "-0.1"},
+    {"new_dash_power_rate_delta_max", "0.0008"},
+    {"new_dash_power_rate_delta_min", "-0.0012"},
+    {"new_stamina_inc_max_delta_factor", "-6000"},
+    {"player_decay_delta_max", "0.1"},
+    {"player_decay_delta_min", "-0.1"},
+    {"player_size_delta_factor", "-100"},
+    {"player_speed_max_delta_max", "0"},
+    {"player_speed_max_delta_min", "0"},
+    {"player_types", "18"},
+    {"pt_max", "1"},
+    {"random_seed", "-1"},
+    {"stamina_inc_max_delta_factor", "0"},
+    {"subs_max", "3"},
+    {"version", "'19.0.0'"},
+}};
 
 constexpr std::string_view kServer = "server";
 constexpr std::string_view kPlayer = "player";
 
+// the entry of names called name, or nullptr
+const KnownKey* FindKey(const auto& names, std::string_view name) {
+  for (const KnownKey& k : names) {
+    if (k.name == name) return &k;
+  }
+  return nullptr;
+}
+
 bool Contains(const auto& names, std::string_view name) {
-  return std::find(names.begin(), names.end(), name) != names.end();
+  return FindKey(names, name) != nullptr;
 }
 
 std::string_view Trim(std::string_view s) {
@@ -435,6 +451,53 @@ void ApplyConfFile(const std::string& path, Params& params, std::vector<std::str
 void ApplyOption(std::string_view key, std::string_view value, std::string_view source,
                  Params& params, std::vector<std::string>& warnings) {
   ApplyKeyValue(Trim(key), Trim(value), source, params, warnings);
+}
+
+namespace {
+
+// a kept raw value as a comparable token: quotes removed, true/false as 1/0, numbers normalised
+std::string Normalised(std::string_view raw) {
+  raw = Trim(raw);
+  if (raw.size() >= 2 && (raw.front() == '\'' || raw.front() == '"') && raw.back() == raw.front()) {
+    return std::string(raw.substr(1, raw.size() - 2));
+  }
+  if (raw == "true" || raw == "on") return "1";
+  if (raw == "false" || raw == "off") return "0";
+  double v = 0.0;
+  if (ParseNumber(raw, v)) return fmt::format("{}", v);
+  return std::string(raw);
+}
+
+}  // namespace
+
+std::vector<std::string> UnsimulatedWarnings(const Params& params, const Params& base,
+                                             std::size_t max_named) {
+  std::vector<std::string> all;
+  for (const ParamInfo& info : Params::Table()) {
+    const std::string_view reason = UnsimulatedReason(info.name);
+    if (reason.empty() || params.*(info.member) == base.*(info.member)) continue;
+    all.push_back(fmt::format("server::{} = {} is not simulated ({}); it has no effect", info.name,
+                              FormatValue(info, params.*(info.member)), reason));
+  }
+  for (const auto& [key, value] : params.other) {
+    std::string_view prefix, name;
+    if (!SplitKey(key, prefix, name) || name == "version") continue;
+    const KnownKey* k = prefix == kServer   ? FindKey(kOtherServerNames, name)
+                        : prefix == kPlayer ? FindKey(kOtherPlayerNames, name)
+                                            : nullptr;
+    if (k == nullptr || Normalised(value) == Normalised(k->rcss19)) continue;
+    all.push_back(
+        fmt::format("{} = {} is not simulated (rcssserver 19's default is {}); it has no effect",
+                    key, FormatRaw(value), k->rcss19));
+  }
+  if (all.size() <= max_named) return all;
+  const std::size_t rest = all.size() - max_named;
+  all.resize(max_named);
+  all.push_back(fmt::format(
+      "and {} more parameter{} that the simulator does not simulate differ from their defaults "
+      "(imbbop params lists every value)",
+      rest, rest == 1 ? "" : "s"));
+  return all;
 }
 
 std::string FormatServerConf(const Params& params) {

@@ -54,6 +54,13 @@ constexpr std::array<Relation, 9> kRelations = {
 
 }  // namespace
 
+std::string_view UnsimulatedReason(std::string_view name) {
+  for (const UnsimulatedParam& u : kUnsimulatedParams) {
+    if (u.name == name) return u.reason;
+  }
+  return {};
+}
+
 std::string_view DescribeCheck(ParamCheck check) {
   switch (check) {
     case ParamCheck::kAny:

@@ -137,8 +137,8 @@ void MoveWithPosts(const Params& params, Rng& rng, Obj& o, double size, bool& po
   o.pos = new_pos;
 }
 
-// MPObject::_inc for the ball
-void IncBall(const Params& params, World& w) {
+// MPObject::_inc for the ball; whether it bounced off a goal post
+bool IncBall(const Params& params, World& w) {
   Ball& b = w.ball;
   if (b.accel.x != 0.0 || b.accel.y != 0.0) {
     const double a = b.accel.r();
@@ -152,6 +152,7 @@ void IncBall(const Params& params, World& w) {
   MoveWithPosts(params, w.rng, b, params.ball_size, post_hit);
   b.vel *= params.ball_decay;
   b.accel = {};
+  return post_hit;
 }
 
 // MPObject::_inc for a player (Player::updateAngle commits the turn)
@@ -597,7 +598,7 @@ Events Step(const Params& params, World& w) {
     const bool stoppage = IsStoppage(mode);
     if (stoppage) w.ball_catcher = -1;
     // Stadium::incMovableObjects
-    IncBall(params, w);
+    ev.ball_hit_post = IncBall(params, w);
     for (int k = 0; k < n_on; ++k) IncPlayer(params, w, *on[k]);
     detail::Collisions(params, w);
     if (w.ball_catcher >= 0) {

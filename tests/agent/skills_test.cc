@@ -111,10 +111,11 @@ TEST(SkillsTest, KickTowardGivesTheSpeedItPromises) {
   EXPECT_GT(checked, 150);
 }
 
-TEST(SkillsTest, ShootAtIsAtLeastAsFastAsOneKick) {
-  // the shot's first kick either is the final kick at the one-kick speed, or sets up a
-  // second kick that ends faster; executed in the simulator
+TEST(SkillsTest, HardShotIsAtLeastAsFastAsOneKickAndKeepsItsPlan) {
+  // the hard shot's kicks, its set-up spots followed, end in a ball at least as fast as the
+  // best single kick, at the planned speed, in the planned number of kicks
   const Params p = NoNoise(Params::Era1999());
+  const model::KickPlanner planner(p);
   Rng rng(8);
   int setups = 0;
   for (int i = 0; i < 200; ++i) {
@@ -125,24 +126,38 @@ TEST(SkillsTest, ShootAtIsAtLeastAsFastAsOneKick) {
     Belief b = ExactBelief(w, kMe);
     const double one = model::OneKickSpeed(p, b.me().pos, b.me().body, b.ball.pos, b.ball.vel,
                                            (target - b.ball.pos).with_length(1.0));
-    bool final_kick = true;
-    ApplyBody(p, w, kMe, ShootAt(p, b, target, &final_kick));
+    model::ShotPlan first;
+    ApplyBody(p, w, kMe, HardShot(planner, b, target, 4, &first));
+    ASSERT_TRUE(first.valid);
     Step(p, w);
-    const bool was_setup = !final_kick;
-    if (!final_kick) {
-      ++setups;
-      ASSERT_TRUE(Kickable(p, w, kMe)) << "the set-up kick lost the ball";
+    int kicks = 1;
+    for (int done = 1; done < first.kicks; ++done) {
+      ASSERT_TRUE(Kickable(p, w, kMe)) << "a set-up kick lost the ball, case " << i;
       b = ExactBelief(w, kMe);
-      ApplyBody(p, w, kMe, ShootAt(p, b, target, &final_kick, /*allow_setup=*/false));
-      ASSERT_TRUE(final_kick);
+      model::ShotPlan next;
+      bool replanned = true;
+      ApplyBody(p, w, kMe, FollowShot(planner, b, first, done, target, &next, &replanned));
+      ASSERT_TRUE(next.valid);
+      ASSERT_FALSE(replanned) << "noise off: the plan's spots stay reachable, case " << i;
       Step(p, w);
+      ++kicks;
     }
-    if (w.players[kMe].collided_ball) continue;
-    EXPECT_GE(w.ball.vel.r() / p.ball_decay, one - 1e-6)
-        << "case " << i << " setup " << was_setup << " second final " << final_kick << " body "
-        << b.me().body << " ball " << b.ball.pos.x - 30 << "," << b.ball.pos.y;
+    setups += first.kicks > 1;
+    EXPECT_EQ(kicks, first.kicks);
+    EXPECT_NEAR(w.ball.vel.r() / p.ball_decay, first.speed, 1e-6) << "case " << i;
+    EXPECT_GE(w.ball.vel.r() / p.ball_decay, one - 1e-6) << "case " << i;
   }
   EXPECT_GT(setups, 20);  // era1999's weak single kick makes set-ups common
+}
+
+TEST(SkillsTest, HardShotNeedsAKickableBall) {
+  const Params p = NoNoise(Params::Rcss19());
+  World w = OnePlayer(p, {30, 0}, 0);
+  TrainerMoveBall(w, {32, 0});
+  model::ShotPlan plan;
+  EXPECT_EQ(HardShot(model::KickPlanner(p), ExactBelief(w, kMe), {52.5, 0}, 4, &plan).kind,
+            BodyCommand::Kind::kNone);
+  EXPECT_FALSE(plan.valid);
 }
 
 TEST(SkillsTest, CatchOnlyWhenCatchableAndAllowed) {

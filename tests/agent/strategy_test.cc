@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "imbbop/agent/belief.h"
 #include "imbbop/experiment/breakaway.h"
@@ -59,6 +61,135 @@ TEST(StrategyRegistryTest, BadStrategiesAreClearErrors) {
   EXPECT_NE(message("runout(at=24", "goalie").find("missing ')'"), std::string::npos);
   EXPECT_NE(message("imbbop(steal)", "striker").find("key=value"), std::string::npos);
   EXPECT_NE(message("wait(x=1)", "goalie").find("takes none"), std::string::npos);
+}
+
+// the ToString() of each spec ParseStrategyList gives for items
+std::vector<std::string> Expanded(const std::vector<std::string>& items, const char* role) {
+  std::vector<std::string> out;
+  for (const StrategySpec& s : ParseStrategyList(items, role)) out.push_back(s.ToString());
+  return out;
+}
+
+// the StrategyError of ParseStrategyList(items, role), or "no error"
+std::string ListError(const std::vector<std::string>& items, const char* role) {
+  try {
+    ParseStrategyList(items, role);
+  } catch (const StrategyError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(StrategySweepTest, RangesExpandToEveryCombinationLastParameterFastest) {
+  // registry order is margin, steal whatever order they are written in
+  const std::vector<std::string> got = Expanded({"imbbop(steal=2:6:2,margin=-1:0:1)"}, "striker");
+  EXPECT_EQ(got,
+            (std::vector<std::string>{"imbbop(margin=-1,steal=2)", "imbbop(margin=-1,steal=4)",
+                                      "imbbop(margin=-1,steal=6)", "imbbop(margin=0,steal=2)",
+                                      "imbbop(margin=0,steal=4)", "imbbop(margin=0,steal=6)"}));
+  // the example: 7 margins x 6 steals
+  EXPECT_EQ(ParseStrategyList({"imbbop(margin=-3:3:1,steal=2:12:2)"}, "striker").size(), 42u);
+  // a sweep next to plain specs keeps the list's order; defaults fill the rest
+  EXPECT_EQ(Expanded({"s4", "distance(d=10:12:1)"}, "striker"),
+            (std::vector<std::string>{"distance(d=17)", "distance(d=10)", "distance(d=11)",
+                                      "distance(d=12)"}));
+  EXPECT_EQ(Expanded({"imbbop(steal=3:4:1)"}, "striker"),
+            (std::vector<std::string>{"imbbop(margin=1,steal=3)", "imbbop(margin=1,steal=4)"}));
+  // HI off the grid is not included; LO == HI is one value
+  EXPECT_EQ(Expanded({"runout(at=20:25:2)"}, "goalie"),
+            (std::vector<std::string>{"runout(at=20)", "runout(at=22)", "runout(at=24)"}));
+  EXPECT_EQ(Expanded({"runout(at=20:20:1)"}, "goalie"),
+            (std::vector<std::string>{"runout(at=20)"}));
+  // expanded specs carry no alias: their labels are their strings
+  for (const StrategySpec& s : ParseStrategyList({"distance(d=10:11:1)"}, "striker")) {
+    EXPECT_EQ(s.Label(), s.ToString());
+  }
+}
+
+TEST(StrategySweepTest, DecimalStepsAreExact) {
+  const std::vector<StrategySpec> specs = ParseStrategyList({"margin(margin=0:1:0.1)"}, "striker");
+  ASSERT_EQ(specs.size(), 11u);  // 1 is on the grid despite 10 * 0.1 rounding
+  EXPECT_EQ(specs[3].ToString(), "margin(margin=0.3)");  // not 0.30000000000000004
+  EXPECT_EQ(specs[3].params.at("margin"), 0.3);
+  EXPECT_EQ(specs[7].params.at("margin"), 0.7);
+  EXPECT_EQ(specs[10].params.at("margin"), 1.0);
+  const std::vector<std::string> neg = Expanded({"margin(margin=-0.3:0.3:0.15)"}, "striker");
+  EXPECT_EQ(neg, (std::vector<std::string>{"margin(margin=-0.3)", "margin(margin=-0.15)",
+                                           "margin(margin=0)", "margin(margin=0.15)",
+                                           "margin(margin=0.3)"}));
+}
+
+TEST(StrategySweepTest, BadRangesAreClearErrors) {
+  const auto has = [](const std::string& message, const std::string& part) {
+    return message.find(part) != std::string::npos;
+  };
+  EXPECT_TRUE(has(ListError({"imbbop(margin=0:3:0)"}, "striker"), "STEP must be > 0"));
+  EXPECT_TRUE(has(ListError({"imbbop(margin=0:3:-1)"}, "striker"), "STEP must be > 0"));
+  EXPECT_TRUE(has(ListError({"imbbop(margin=3:0:1)"}, "striker"), "LO must be <= HI"));
+  EXPECT_TRUE(has(ListError({"imbbop(margin=a:3:1)"}, "striker"), "LO 'a' is not a number"));
+  EXPECT_TRUE(has(ListError({"imbbop(margin=0:x:1)"}, "striker"), "HI 'x' is not a number"));
+  EXPECT_TRUE(has(ListError({"imbbop(margin=0:3:)"}, "striker"), "STEP '' is not a number"));
+  EXPECT_TRUE(has(ListError({"imbbop(margin=0:3)"}, "striker"), "LO:HI:STEP"));
+  EXPECT_TRUE(has(ListError({"imbbop(margin=0:3:1:1)"}, "striker"), "LO:HI:STEP"));
+  // each value is checked against the parameter's range
+  EXPECT_TRUE(has(ListError({"distance(d=-2:2:1)"}, "striker"), "-2 is out of range [0, 120]"));
+  // too many combinations, counted
+  EXPECT_TRUE(has(ListError({"imbbop(margin=-50:50:1,steal=0:50:0.5)"}, "striker"),
+                  "expands to 10201 combinations"));
+  EXPECT_TRUE(has(ListError({"distance(d=0:120:0.001)"}, "striker"), "120001 values"));
+  EXPECT_TRUE(has(ListError({"distance(d=0:100:1e-300)"}, "striker"), "more than the 10000"));
+  EXPECT_EQ(ParseStrategyList({"imbbop(margin=-49:50:1,steal=0:49.5:0.5)"}, "striker").size(),
+            10000u);  // exactly the limit is fine
+  // a single spec cannot stand for several strategies
+  try {
+    ParseStrategy("imbbop(margin=0:1:1)", "striker");
+    ADD_FAILURE() << "no error";
+  } catch (const StrategyError& e) {
+    EXPECT_TRUE(has(e.what(), "has a range")) << e.what();
+  }
+}
+
+TEST(StrategySweepTest, AParameterGivenTwiceIsAnError) {
+  for (const char* text : {"imbbop(margin=1,margin=2)", "imbbop(margin=1, margin =1)",
+                           "imbbop(margin=0:1:1,margin=2)"}) {
+    const std::string m = ListError({text}, "striker");
+    EXPECT_NE(m.find("parameter margin is given twice"), std::string::npos) << text << ": " << m;
+  }
+  EXPECT_THROW(ParseStrategy("runout(at=1,at=2)", "goalie"), StrategyError);
+}
+
+TEST(StrategySweepTest, OneStrategyGivenTwiceIsAnError) {
+  // an alias and its full string, or a sweep that covers an alias
+  EXPECT_NE(ListError({"s1", "imbbop(margin=1,steal=6)"}, "striker")
+                .find("'imbbop(margin=1,steal=6)' is given twice (as s1 and "
+                      "imbbop(margin=1,steal=6))"),
+            std::string::npos);
+  EXPECT_NE(
+      ListError({"g2", "runout(at=20:30:2)"}, "goalie").find("'runout(at=24)' is given twice"),
+      std::string::npos);
+  EXPECT_NE(ListError({"s1", "s1"}, "striker").find("is given twice"), std::string::npos);
+  EXPECT_NE(ListError({"all", "s3"}, "striker").find("is given twice"), std::string::npos);
+  EXPECT_NE(ListError({"margin", "margin(margin=1)"}, "striker").find("is given twice"),
+            std::string::npos);
+  EXPECT_EQ(ListError({"s1", "imbbop(margin=1,steal=5)"}, "striker"), "no error");
+}
+
+TEST(StrategySweepTest, AllPicksTheAliasesOfTheRole) {
+  std::vector<std::string> want_strikers, want_goalies;
+  for (const auto& [alias, full] : Aliases()) {
+    const std::string name = full.substr(0, full.find('('));
+    for (const StrategyInfo& i : Strategies()) {
+      if (i.name != name) continue;
+      (i.role == "striker" ? want_strikers : want_goalies).push_back(alias);
+    }
+  }
+  std::vector<std::string> strikers, goalies;
+  for (const StrategySpec& s : ParseStrategyList({"all"}, "striker")) strikers.push_back(s.Label());
+  for (const StrategySpec& s : ParseStrategyList({"all"}, "goalie")) goalies.push_back(s.Label());
+  EXPECT_EQ(strikers, want_strikers);
+  EXPECT_EQ(goalies, want_goalies);
+  EXPECT_EQ(strikers, (std::vector<std::string>{"s1", "s2", "s3", "s4", "s5"}));
+  EXPECT_EQ(goalies, (std::vector<std::string>{"g1", "g2", "g3"}));
 }
 
 // Plays trials of striker against goalie and calls check(world, striker, goalie) every cycle.
@@ -168,7 +299,8 @@ TEST(TrialTest, TrialsEndForTheirReasonsAndCountOnce) {
     int score = 0;
     World last;
     void OnCycle(const World& w) override { last = w; }
-    void OnTrialEnd(experiment::Outcome o) override {
+    void OnTrialEnd(const experiment::TrialRecord& t) override {
+      const experiment::Outcome o = experiment::OutcomeOf(t.cause);
       ++ends;
       if (o == experiment::Outcome::kGoal) {
         ++goals;

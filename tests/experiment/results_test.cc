@@ -88,6 +88,7 @@ TEST(Results, JsonHasTheMetaSetupAndEveryParameter) {
   EXPECT_EQ(s["goalie_depth"].get<double>(), c.setup.goalie_depth);
   EXPECT_EQ(s["trial_cycle_limit"].get<int>(), c.setup.trial_cycle_limit);
   EXPECT_EQ(s["recover_stamina"].get<bool>(), c.setup.recover_stamina);
+  EXPECT_EQ(s["reset_cycles"].get<int>(), c.setup.reset_cycles);
   EXPECT_EQ(s["shard_cycles"].get<std::int64_t>(), c.setup.shard_cycles);
 
   const json& p = j["params"];
@@ -241,13 +242,14 @@ TEST(Results, CsvHasTheHeaderAndOneRowPerCell) {
   ASSERT_EQ(lines.size(), 1 + r.cells.size());
   EXPECT_EQ(lines[0],
             "striker,goalie,cycles,attempts,goals,caught,missed,timeouts,goal_rate,wilson_lo,"
-            "wilson_hi,mean_shot_distance_m");
+            "wilson_hi,mean_shot_distance_m,goal,caught_before_shot,caught_from_shot,"
+            "caught_after_rebound,wide,post,out_of_play,timeout");
   for (std::size_t i = 0; i < r.cells.size(); ++i) {
     const PairingResult& c = r.cells[i];
     std::vector<std::string> f;
     std::istringstream in(lines[i + 1]);
     for (std::string field; std::getline(in, field, ',');) f.push_back(field);
-    ASSERT_EQ(f.size(), 12u) << lines[i + 1];
+    ASSERT_EQ(f.size(), 12u + kCauseCount) << lines[i + 1];
     EXPECT_EQ(f[0], c.striker.Label());
     EXPECT_EQ(f[1], c.goalie.Label());
     EXPECT_EQ(std::stoll(f[2]), c.cycles);
@@ -262,7 +264,113 @@ TEST(Results, CsvHasTheHeaderAndOneRowPerCell) {
     EXPECT_EQ(std::stod(f[9]), w.lo);
     EXPECT_EQ(std::stod(f[10]), w.hi);
     EXPECT_EQ(std::stod(f[11]), c.mean_shot_distance());
+    for (int k = 0; k < kCauseCount; ++k) EXPECT_EQ(std::stoi(f[12 + k]), c.causes[k]) << k;
   }
+}
+
+// a synthetic result with causes, calibration counts and fingerprints
+StudyResult WithCausesAndCalibration(const StudyConfig& c) {
+  StudyResult r = Synthetic(c, {{3, 10}, {2, 8}, {5, 12}, {1, 9}});
+  for (std::size_t i = 0; i < r.cells.size(); ++i) {
+    PairingResult& p = r.cells[i];
+    const int n = static_cast<int>(i);
+    p.causes = {p.goals, 1, 1, 0, n % 2, 0, 0, p.attempts - p.goals - 2 - n % 2};
+    p.margin_shots[0] = 4 + n;  // <=-5
+    p.margin_goals[0] = 3;
+    p.margin_shots[MarginBin(1.0)] = 2;
+    p.margin_goals[MarginBin(1.0)] = n % 2;
+    p.margin_shots[kMarginBins - 1] = 1;  // none
+    p.trial_hash = 0xabc0 + i;
+  }
+  return r;
+}
+
+TEST(Results, MarginBinLabelsAndHashHex) {
+  EXPECT_EQ(MarginBinLabel(0), "<=-5");
+  EXPECT_EQ(MarginBinLabel(1), "-4");
+  EXPECT_EQ(MarginBinLabel(5), "0");
+  EXPECT_EQ(MarginBinLabel(kMarginBins - 3), "9");
+  EXPECT_EQ(MarginBinLabel(kMarginBins - 2), ">=10");
+  EXPECT_EQ(MarginBinLabel(kMarginBins - 1), "none");
+  EXPECT_THROW(MarginBinLabel(-1), std::invalid_argument);
+  EXPECT_THROW(MarginBinLabel(kMarginBins), std::invalid_argument);
+  EXPECT_EQ(TrialHashHex(0x1234), "0000000000001234");
+  EXPECT_EQ(TrialHashHex(0xfedcba9876543210ULL), "fedcba9876543210");
+}
+
+TEST(Results, JsonHasCausesCalibrationAndTheFingerprint) {
+  StudyConfig c;
+  c.strikers = agent::ParseStrategyList({"s1", "s4"}, "striker");
+  c.goalies = agent::ParseStrategyList({"g1", "g2"}, "goalie");
+  const StudyResult r = WithCausesAndCalibration(c);
+  const json j = json::parse(StudyJson(c, r, Meta()));
+  for (std::size_t i = 0; i < r.cells.size(); ++i) {
+    const json& e = j["cells"][i];
+    const PairingResult& p = r.cells[i];
+    ASSERT_EQ(e["causes"].size(), static_cast<std::size_t>(kCauseCount));
+    for (int k = 0; k < kCauseCount; ++k) {
+      const std::string name(CauseName(static_cast<Cause>(k)));
+      EXPECT_EQ(e["causes"][name].get<int>(), p.causes[k]) << name;
+    }
+    EXPECT_EQ(e["trial_hash"], TrialHashHex(p.trial_hash));
+    const json& cal = e["calibration"];
+    ASSERT_EQ(cal.size(), static_cast<std::size_t>(kMarginBins));
+    for (int k = 0; k < kMarginBins; ++k) {
+      EXPECT_EQ(cal[k]["margin"], MarginBinLabel(k));
+      EXPECT_EQ(cal[k]["shots"].get<int>(), p.margin_shots[k]);
+      EXPECT_EQ(cal[k]["goals"].get<int>(), p.margin_goals[k]);
+      const Interval w = Wilson(p.margin_goals[k], p.margin_shots[k]);
+      EXPECT_EQ(cal[k]["wilson95"][0].get<double>(), w.lo);
+      EXPECT_EQ(cal[k]["wilson95"][1].get<double>(), w.hi);
+    }
+    EXPECT_DOUBLE_EQ(cal[0]["goal_rate"].get<double>(), 3.0 / (4 + static_cast<double>(i)));
+  }
+  // per goalie, summed over the strikers (cells g1: 0 and 2, g2: 1 and 3)
+  const json& by = j["calibration_by_goalie"];
+  ASSERT_EQ(by.size(), 2u);
+  EXPECT_EQ(by[0]["goalie"], "g1");
+  EXPECT_EQ(by[1]["goalie"], "g2");
+  EXPECT_EQ(by[0]["calibration"][0]["shots"].get<int>(), 4 + 6);
+  EXPECT_EQ(by[1]["calibration"][0]["shots"].get<int>(), 5 + 7);
+  EXPECT_EQ(by[0]["calibration"][0]["goals"].get<int>(), 6);
+  EXPECT_EQ(by[1]["calibration"][MarginBin(1.0)]["goals"].get<int>(), 2);
+  EXPECT_EQ(by[0]["calibration"][MarginBin(1.0)]["goals"].get<int>(), 0);
+  const std::vector<GoalieCalibration> cal = CalibrationByGoalie(c, r);
+  ASSERT_EQ(cal.size(), 2u);
+  EXPECT_EQ(cal[1].rows[0].shots, 12);
+  EXPECT_DOUBLE_EQ(cal[1].rows[0].rate, 0.5);
+  EXPECT_EQ(cal[0].rows[kMarginBins - 1].label, "none");
+  EXPECT_EQ(cal[0].rows[kMarginBins - 1].shots, 2);
+}
+
+TEST(Results, CauseAndCalibrationTablesAsText) {
+  StudyConfig c;
+  c.strikers = agent::ParseStrategyList({"s1", "s4"}, "striker");
+  c.goalies = agent::ParseStrategyList({"g1", "g2"}, "goalie");
+  const StudyResult r = WithCausesAndCalibration(c);
+  const std::vector<std::string> causes = Lines(CauseTable(c, r));
+  ASSERT_EQ(causes.size(), 5u);
+  for (int k = 0; k < kCauseCount; ++k) {
+    EXPECT_NE(causes[0].find(std::string(CauseName(static_cast<Cause>(k)))), std::string::npos);
+  }
+  // s4 x g2: attempts 9, then the causes
+  std::istringstream in(causes[4]);
+  std::vector<std::string> f;
+  for (std::string w; in >> w;) f.push_back(w);
+  ASSERT_EQ(f.size(), 3u + kCauseCount) << causes[4];
+  EXPECT_EQ(f[0], "s4");
+  EXPECT_EQ(f[1], "g2");
+  EXPECT_EQ(f[2], "9");
+  for (int k = 0; k < kCauseCount; ++k) EXPECT_EQ(std::stoi(f[3 + k]), r.cells[3].causes[k]);
+  // only bins with shots: <=-5, 1, none
+  const std::vector<std::string> cal = Lines(CalibrationTable(c, r));
+  ASSERT_EQ(cal.size(), 4u) << CalibrationTable(c, r);
+  EXPECT_NE(cal[0].find("g1"), std::string::npos);
+  EXPECT_EQ(cal[1].rfind("<=-5", 0), 0u) << cal[1];
+  EXPECT_NE(cal[1].find("6/10 60.0%"), std::string::npos) << cal[1];
+  EXPECT_EQ(cal[2].rfind("1 ", 0), 0u) << cal[2];
+  EXPECT_EQ(cal[3].rfind("none", 0), 0u) << cal[3];
+  EXPECT_NE(cal[3].find("0/2 0.0%"), std::string::npos) << cal[3];
 }
 
 TEST(Results, CsvQuotesLabelsWithCommas) {

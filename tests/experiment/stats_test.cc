@@ -75,6 +75,25 @@ TEST(StatsWilson, EdgeCasesAndShape) {
   EXPECT_LT(big.hi, 1e-8);
 }
 
+// Newcombe (1998), "Interval estimation for the difference between independent proportions",
+// Table II, method 10 (to 4 decimals)
+TEST(StatsNewcombe, PublishedValues) {
+  const Interval a = NewcombeDifference(56, 70, 48, 80);
+  EXPECT_NEAR(a.lo, 0.0524, 5e-5);
+  EXPECT_NEAR(a.hi, 0.3339, 5e-5);
+  const Interval b = NewcombeDifference(9, 10, 3, 10);
+  EXPECT_NEAR(b.lo, 0.1705, 5e-5);
+  EXPECT_NEAR(b.hi, 0.8090, 5e-5);
+  // antisymmetric in the two groups; no data: the whole range
+  const Interval r = NewcombeDifference(48, 80, 56, 70);
+  EXPECT_NEAR(r.lo, -a.hi, 1e-15);
+  EXPECT_NEAR(r.hi, -a.lo, 1e-15);
+  const Interval none = NewcombeDifference(0, 0, 3, 10);
+  EXPECT_EQ(none.lo, -1.0);
+  EXPECT_EQ(none.hi, 1.0);
+  EXPECT_THROW(NewcombeDifference(11, 10, 3, 10), std::invalid_argument);
+}
+
 TEST(StatsWilson, RejectsBadInput) {
   EXPECT_THROW(Wilson(-1, 10), std::invalid_argument);
   EXPECT_THROW(Wilson(11, 10), std::invalid_argument);

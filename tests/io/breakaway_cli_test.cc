@@ -176,17 +176,26 @@ TEST(BreakawayCli, ParameterStringWithCommasArrivesWhole) {
       << j["command"];
 }
 
-TEST(BreakawayCli, ConfFileOverRcss19) {
+TEST(BreakawayCli, ConfFileOverTheProfile) {
   const fs::path dir = Fresh("conf");
   const std::string conf = std::string(IMBBOP_TEST_DATA) + "/conf/server.conf";
-  const Result r =
-      Breakaway("--striker s1 --goalie g1 --cycles 1000 --conf " + conf + " --out " + dir.string());
+  const Result r = Breakaway("--striker s1 --goalie g1 --cycles 1000 --profile rcss19 --conf " +
+                             conf + " --out " + dir.string());
   ASSERT_EQ(r.rc, 0) << r.err;
   const json j = json::parse(ReadFile(dir / "breakaway.json"));
-  EXPECT_EQ(j["profile"], conf);
+  EXPECT_EQ(j["profile"], "rcss19 + conf " + conf);
   EXPECT_EQ(j["params"]["noise_model"], "polar");  // rcss19's
   EXPECT_NE(r.out.find(conf), std::string::npos) << r.out;
   EXPECT_EQ(r.err, "");
+  // over the default profile (era1999): the conf's values, era1999's noise model
+  const fs::path dir1 = Fresh("conf");
+  const Result e =
+      Breakaway("--striker s1 --goalie g1 --cycles 500 --conf " + conf + " --out " + dir1.string());
+  ASSERT_EQ(e.rc, 0) << e.err;
+  const json je = json::parse(ReadFile(dir1 / "breakaway.json"));
+  EXPECT_EQ(je["profile"], "era1999 + conf " + conf);
+  EXPECT_EQ(je["params"]["noise_model"], "per_component");       // era1999's
+  EXPECT_EQ(je["params"]["ball_speed_max"].get<double>(), 3.0);  // the conf's
 
   // a key rcssserver does not know: a warning on stderr, and the run goes on
   const fs::path odd = Fresh("odd.conf");
@@ -200,6 +209,27 @@ TEST(BreakawayCli, ConfFileOverRcss19) {
   EXPECT_NE(w.err.find("no_such_key"), std::string::npos) << w.err;
   EXPECT_EQ(json::parse(ReadFile(dir2 / "breakaway.json"))["params"]["ball_decay"].get<double>(),
             0.9);
+}
+
+TEST(BreakawayCli, SweepRunsEveryStrikerOfTheRange) {
+  const fs::path dir = Fresh("sweep");
+  const Result r = Breakaway(
+      "--striker 'imbbop(margin=0:1:1,steal=6)' --goalie g1 --cycles 2000 --threads 2 --out " +
+      dir.string());
+  ASSERT_EQ(r.rc, 0) << r.err;
+  EXPECT_NE(r.out.find("2 strikers x 1 goalie"), std::string::npos) << r.out;
+  const json j = json::parse(ReadFile(dir / "breakaway.json"));
+  ASSERT_EQ(j["strikers"].size(), 2u);
+  EXPECT_EQ(j["strikers"][0]["spec"], "imbbop(margin=0,steal=6)");
+  EXPECT_EQ(j["strikers"][1]["spec"], "imbbop(margin=1,steal=6)");
+  EXPECT_EQ(j["cells"].size(), 2u);
+  EXPECT_NE(r.out.find("imbbop(margin=0,steal=6)"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("imbbop(margin=1,steal=6)"), std::string::npos) << r.out;
+  // the recorded command names the expanded strikers
+  EXPECT_NE(j["command"].get<std::string>().find(
+                "--striker 'imbbop(margin=0,steal=6)' 'imbbop(margin=1,steal=6)'"),
+            std::string::npos)
+      << j["command"];
 }
 
 // the lines of a game log that start with prefix
@@ -281,8 +311,10 @@ TEST(BreakawayCli, BadInputExitsTwoWithOneLine) {
   ExpectBadInput("--cycles lots");
   ExpectBadInput("--profile nope --cycles 1000", "nope");
   ExpectBadInput("--conf /nonexistent --cycles 1000", "/nonexistent");
-  ExpectBadInput("--profile rcss19 --conf " + std::string(IMBBOP_TEST_DATA) +
-                 "/conf/server.conf --cycles 1");
+  ExpectBadInput("--set no_such_key=1 --cycles 1000", "--set no_such_key=1: unknown key");
+  ExpectBadInput("--striker 'imbbop(margin=0:3:0)' --cycles 1000", "STEP must be > 0");
+  ExpectBadInput("--striker 'imbbop(margin=0:1:1)' s1 --cycles 1000", "given twice");
+  ExpectBadInput("--striker s1 'imbbop(margin=1,steal=6)' --cycles 1000", "given twice");
   ExpectBadInput("--seed -1 --cycles 1000", "--seed");
   ExpectBadInput("--threads 0 --cycles 1000", "--threads");
   ExpectBadInput("--start-distance 5 --cycles 1000", "--start-distance");

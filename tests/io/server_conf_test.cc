@@ -146,6 +146,61 @@ TEST(ServerConfTest, RealFilesKeepEveryOtherKeyAsWritten) {
 // ---------------------------------------------------------------------------------------------
 // syntax
 
+TEST(ServerConfTest, RealFilesHaveNoEffectlessValues) {
+  // rcssserver 19's own files set every kept key to its default: nothing to warn about, over
+  // either profile
+  for (const Params& base : {Params::Rcss19(), Params::Era1999()}) {
+    Params p = base;
+    std::vector<std::string> warnings;
+    ApplyConfFile(kServerConf, p, warnings);
+    ApplyConfFile(kPlayerConf, p, warnings);
+    ASSERT_GT(p.other.size(), 150u);
+    const std::vector<std::string> w = UnsimulatedWarnings(p, base);
+    EXPECT_TRUE(w.empty()) << base.profile << ": " << w.front();
+  }
+}
+
+TEST(ServerConfTest, UnsimulatedValuesAreWarnings) {
+  const Params base = Params::Era1999();
+  Params p = base;
+  std::vector<std::string> warnings;
+  // a simulated parameter changed: no warning
+  ApplyOption("server::ball_decay", "0.9", "--set", p, warnings);
+  EXPECT_TRUE(UnsimulatedWarnings(p, base).empty());
+  // every unsimulated one, named with its reason
+  for (const UnsimulatedParam& u : kUnsimulatedParams) {
+    Params q = base;
+    const ParamInfo* info = Params::Find(u.name);
+    ASSERT_NE(info, nullptr) << u.name;
+    q.*(info->member) = q.*(info->member) + 1;
+    const std::vector<std::string> w = UnsimulatedWarnings(q, base);
+    ASSERT_EQ(w.size(), 1u) << u.name;
+    EXPECT_EQ(w[0].rfind("server::" + std::string(u.name) + " = ", 0), 0u) << w[0];
+    EXPECT_NE(w[0].find("is not simulated (" + std::string(u.reason) + "); it has no effect"),
+              std::string::npos)
+        << w[0];
+  }
+  // kept keys against rcssserver 19's defaults, in any spelling of the same value
+  Params k = base;
+  ApplyOption("server::use_offside", "on", "--set", k, warnings);       // default true
+  ApplyOption("server::port", "6000.0", "--set", k, warnings);          // default 6000
+  ApplyOption("server::game_log_dir", "\"./\"", "--set", k, warnings);  // default './'
+  ApplyOption("server::version", "'17.0.0'", "--set", k, warnings);     // never warned
+  EXPECT_TRUE(UnsimulatedWarnings(k, base).empty()) << UnsimulatedWarnings(k, base).front();
+  ApplyOption("server::use_offside", "false", "--set", k, warnings);
+  ApplyOption("player::pt_max", "3", "--set", k, warnings);
+  EXPECT_EQ(UnsimulatedWarnings(k, base),
+            (std::vector<std::string>{
+                "server::use_offside = false is not simulated (rcssserver 19's default is true); "
+                "it has no effect",
+                "player::pt_max = 3 is not simulated (rcssserver 19's default is 1); it has no "
+                "effect"}));
+  // beyond max_named: one line counts the rest
+  const std::vector<std::string> few = UnsimulatedWarnings(k, base, 1);
+  ASSERT_EQ(few.size(), 2u);
+  EXPECT_EQ(few[1].rfind("and 1 more parameter that", 0), 0u) << few[1];
+}
+
 TEST(ServerConfTest, CommentsBlankLinesAndValueForms) {
   const std::string text =
       "/* header */\r\n"
@@ -465,7 +520,10 @@ TEST_F(ParamsCliTest, AppliesConfFilesAndSets) {
   const RunResult r = Run("params --profile era1999 --conf '" + kServerConf + "' --player-conf '" +
                           kPlayerConf + "' --set server::ball_decay=0.9 --set player::subs_max=5");
   EXPECT_EQ(r.status, 0) << r.err;
-  EXPECT_EQ(r.err, "");
+  // subs_max is kept, but nothing simulates it: a warning
+  EXPECT_EQ(r.err,
+            "imbbop: warning: player::subs_max = 5 is not simulated (rcssserver 19's default is "
+            "3); it has no effect\n");
   Params expected = Params::Era1999();
   std::vector<std::string> warnings;
   ApplyConfFile(kServerConf, expected, warnings);
@@ -478,12 +536,10 @@ TEST_F(ParamsCliTest, AppliesConfFilesAndSets) {
 
 TEST_F(ParamsCliTest, WarningsGoToStderr) {
   const std::string conf = Write("w.conf", "server::foo = 1\n");
-  const RunResult r = Run("params --conf '" + conf + "' --set server::bar=2");
+  const RunResult r = Run("params --conf '" + conf + "'");
   EXPECT_EQ(r.status, 0) << r.err;
   EXPECT_EQ(r.out, FormatServerConf(Params::Rcss19()));
-  EXPECT_EQ(r.err, "imbbop: warning: " + conf +
-                       ":1: unknown key 'server::foo' (ignored)\n"
-                       "imbbop: warning: --set: unknown key 'server::bar' (ignored)\n");
+  EXPECT_EQ(r.err, "imbbop: warning: " + conf + ":1: unknown key 'server::foo' (ignored)\n");
 }
 
 TEST_F(ParamsCliTest, BadInputExitsWithStatus2AndOneLine) {
@@ -496,6 +552,7 @@ TEST_F(ParamsCliTest, BadInputExitsWithStatus2AndOneLine) {
       "params --set server::ball_decay=-1",
       "params --set server::ball_decay",
       "params --set server::minpower=200",
+      "params --set server::bar=2",  // a typed key must exist
       "params --profile",
   };
   for (const std::string& args : cases) {

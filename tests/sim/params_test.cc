@@ -281,5 +281,19 @@ TEST(ParamsTest, ValidateChecksRelations) {
   EXPECT_EQ(ValidateMessage(p), "minpower = 200: must be <= maxpower = 100");
 }
 
+TEST(ParamsTest, UnsimulatedParametersAreParametersWithAReason) {
+  std::set<std::string> seen;
+  for (const UnsimulatedParam& u : kUnsimulatedParams) {
+    EXPECT_NE(Params::Find(u.name), nullptr) << u.name << " is not a parameter";
+    EXPECT_FALSE(u.reason.empty()) << u.name;
+    EXPECT_TRUE(seen.insert(std::string(u.name)).second) << u.name << " is listed twice";
+    EXPECT_EQ(UnsimulatedReason(u.name), u.reason);
+  }
+  EXPECT_EQ(UnsimulatedReason("half_time"), "halves come with the full referee");
+  EXPECT_EQ(UnsimulatedReason("ball_decay"), "");   // simulated
+  EXPECT_EQ(UnsimulatedReason("back_passes"), "");  // the referee's catch check reads it
+  EXPECT_EQ(UnsimulatedReason("no_such"), "");
+}
+
 }  // namespace
 }  // namespace imbbop

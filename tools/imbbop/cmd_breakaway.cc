@@ -32,9 +32,11 @@
 #include "imbbop/experiment/breakaway.h"
 #include "imbbop/experiment/results.h"
 #include "imbbop/experiment/stats.h"
+#include "imbbop/experiment/trials.h"
 #include "imbbop/io/rcg.h"
 #include "imbbop/io/server_conf.h"
 #include "imbbop/sim/params.h"
+#include "sim_options.h"
 
 #ifndef IMBBOP_VERSION
 #define IMBBOP_VERSION "unknown"
@@ -53,13 +55,14 @@ int DefaultThreads() {
 struct BreakawayArgs {
   std::vector<std::string> strikers{"all"};
   std::vector<std::string> goalies{"all"};
-  std::string profile = "era1999";
-  std::string conf;
+  SimOptions sim{{"era1999"}, {}, {}, {}};  // --profile, --conf, --set
   std::int64_t cycles = 10000;
   std::string seed = "1";  // parsed by Validate: CLI11 wraps "-1" into 2^64 - 1
   int threads = DefaultThreads();
   double start_distance = 30.0;
   int trial_limit = 300;
+  int reset_cycles = -1;  // -1: the default (experiment::TrialSetup)
+  std::string trials;     // per-trial evidence file (.csv or .jsonl)
   bool list = false;
   std::string out;
   std::string rcg;
@@ -73,7 +76,8 @@ struct Plan {
   std::string out;  // result directory, or empty
   std::string rcg;  // game log directory, or empty
   std::int64_t rcg_cycles = 0;
-  std::vector<std::string> warnings;  // from --conf, shown once the input is known good
+  std::string trials;  // per-trial evidence file, or empty
+  std::vector<std::string> warnings;  // about the parameters, shown once the input is known good
 };
 
 // --- --list ----------------------------------------------------------------------------------
@@ -117,7 +121,10 @@ void PrintList() {
              "all");
   fmt::print(
       "\nA SPEC is a name, NAME(PARAM=VALUE,...) or an alias, e.g. --striker "
-      "'imbbop(margin=0.5,steal=4)' s4 --goalie g1 'runout(at=30)'.\n");
+      "'imbbop(margin=0.5,steal=4)' s4 --goalie g1 'runout(at=30)'.\n"
+      "A VALUE may be a sweep LO:HI:STEP (HI included when on the grid): the SPEC stands for\n"
+      "every combination, e.g. 'imbbop(margin=-3:3:1,steal=2:12:2)' is 7 x 6 = 42 strikers\n"
+      "(at most 10000 per SPEC; each strategy may be given only once).\n");
   std::fflush(stdout);
 }
 
@@ -142,19 +149,21 @@ std::string ShellWord(const std::string& s) {
 }
 
 // the command line that reproduces the study, every setting explicit
-std::string CanonicalCommand(const Plan& p, const std::string& conf) {
+std::string CanonicalCommand(const Plan& p, const SimOptions& sim) {
   const experiment::StudyConfig& c = p.config;
   std::string cmd = "imbbop breakaway --striker";
   for (const agent::StrategySpec& s : c.strikers) cmd += " " + ShellWord(s.Label());
   cmd += " --goalie";
   for (const agent::StrategySpec& s : c.goalies) cmd += " " + ShellWord(s.Label());
-  cmd += conf.empty() ? " --profile " + ShellWord(p.meta.profile) : " --conf " + ShellWord(conf);
+  cmd += " --profile " + ShellWord(sim.profiles.front()) + SimOptionsWords(sim);
   cmd += fmt::format(" --cycles {} --seed {} --threads {} --start-distance {} --trial-limit {}",
                      c.cycles_per_pairing, c.seed, c.threads, c.setup.start_distance,
                      c.setup.trial_cycle_limit);
   if (!p.out.empty()) cmd += " --out " + ShellWord(p.out);
   if (!p.rcg.empty())
     cmd += fmt::format(" --rcg {} --rcg-cycles {}", ShellWord(p.rcg), p.rcg_cycles);
+  cmd += fmt::format(" --reset-cycles {}", c.setup.reset_cycles);
+  if (!p.trials.empty()) cmd += " --trials " + ShellWord(p.trials);
   return cmd;
 }
 
@@ -166,37 +175,16 @@ std::vector<agent::StrategySpec> ParseList(const char* opt, const std::vector<st
   } catch (const agent::StrategyError& e) {
     throw InputError(fmt::format("{}: {}", opt, e.what()));
   }
-  // labels name table rows, JSON cells and game log files: each must be unique
+  // labels name table rows, JSON cells and game log files: each must be unique, and so must
+  // the strategies (s1 and imbbop(margin=1,steal=6) are one strategy given twice)
   std::set<std::string> seen;
+  std::set<std::string> seen_specs;
   for (const agent::StrategySpec& s : specs) {
-    if (!seen.insert(s.Label()).second) {
+    if (!seen.insert(s.Label()).second || !seen_specs.insert(s.ToString()).second) {
       throw InputError(fmt::format("{}: '{}' is given twice", opt, s.Label()));
     }
   }
   return specs;
-}
-
-// the parameters; a server.conf's warnings are appended to warnings
-Params LoadParams(const BreakawayArgs& a, std::vector<std::string>& warnings) {
-  Params params;
-  if (a.conf.empty()) {
-    try {
-      params = Params::Profile(a.profile);
-    } catch (const std::invalid_argument& e) {
-      throw InputError(fmt::format("--profile: {}", e.what()));
-    }
-    return params;
-  }
-  params = Params::Rcss19();
-  try {
-    io::ApplyConfFile(a.conf, params, warnings);
-    params.Validate();
-  } catch (const io::ConfError& e) {
-    throw InputError(fmt::format("--conf: {}", e.what()));
-  } catch (const std::invalid_argument& e) {
-    throw InputError(fmt::format("--conf {}: {}", a.conf, e.what()));
-  }
-  return params;
 }
 
 // Directories created for the output, removed again (when still empty) if the run does not
@@ -265,6 +253,16 @@ Plan Validate(const BreakawayArgs& a) {
   }
   if (a.trial_limit <= 0) throw InputError("--trial-limit must be > 0");
   if (a.rcg_cycles <= 0) throw InputError("--rcg-cycles must be > 0");
+  if (a.reset_cycles < -1 || a.reset_cycles > 100000) {
+    throw InputError("--reset-cycles must be in [0, 100000]");
+  }
+  if (!a.trials.empty()) {
+    const std::string ext = fs::path(a.trials).extension().string();
+    if (ext != ".csv" && ext != ".jsonl") {
+      throw InputError(
+          fmt::format("--trials {}: the file name must end in .csv or .jsonl", a.trials));
+    }
+  }
 
   std::uint64_t seed = 0;
   const auto [end, ec] = std::from_chars(a.seed.data(), a.seed.data() + a.seed.size(), seed);
@@ -276,19 +274,24 @@ Plan Validate(const BreakawayArgs& a) {
   experiment::StudyConfig& c = p.config;
   c.strikers = ParseList("--striker", a.strikers, "striker");
   c.goalies = ParseList("--goalie", a.goalies, "goalie");
-  c.params = LoadParams(a, p.warnings);
+  SimParams sim = BuildParams(a.sim, a.sim.profiles.front());
+  c.params = std::move(sim.params);
+  p.warnings = std::move(sim.warnings);
   c.cycles_per_pairing = a.cycles;
   c.seed = seed;
   c.threads = a.threads;
   c.setup.start_distance = a.start_distance;
   c.setup.trial_cycle_limit = a.trial_limit;
+  if (a.reset_cycles >= 0) c.setup.reset_cycles = a.reset_cycles;
+  c.keep_trials = !a.trials.empty();
+  p.trials = a.trials;
 
   p.meta.version = IMBBOP_VERSION;
-  p.meta.profile = a.conf.empty() ? a.profile : a.conf;
+  p.meta.profile = sim.description;  // e.g. "era1999 + conf server.conf + set ball_decay=0.9"
   p.out = a.out;
   p.rcg = a.rcg;
   p.rcg_cycles = a.rcg_cycles;
-  p.meta.command = CanonicalCommand(p, a.conf);
+  p.meta.command = CanonicalCommand(p, a.sim);
   return p;
 }
 
@@ -333,6 +336,9 @@ void PrintTable(const experiment::StudyConfig& c, const experiment::StudyResult&
   add(c.goalies);
   if (!legend.empty()) fmt::print("({})\n", legend);
   fmt::print("cells: goals/attempts, goal rate, Wilson 95% interval (%)\n");
+  fmt::print("\noutcomes by cause (attempts):\n{}", experiment::CauseTable(c, r));
+  fmt::print("\ncalibration per goalie (shot-margin at the decision, cycles: goals/shots):\n{}",
+             experiment::CalibrationTable(c, r));
 }
 
 class RcgObserver : public experiment::CycleObserver {
@@ -436,6 +442,10 @@ void RunBreakaway(const BreakawayArgs& a) {
   CreatedDirs created;
   if (!p.out.empty()) created.EnsureWritable("--out", p.out);
   if (!p.rcg.empty()) created.EnsureWritable("--rcg", p.rcg);
+  if (!p.trials.empty()) {
+    const fs::path parent = fs::path(p.trials).parent_path();
+    created.EnsureWritable("--trials", parent.empty() ? "." : parent.string());
+  }
   created.Keep();
   for (const std::string& w : p.warnings) fmt::print(stderr, "imbbop: warning: {}\n", w);
 
@@ -444,9 +454,9 @@ void RunBreakaway(const BreakawayArgs& a) {
   fmt::print(
       "breakaway: seed {}, {}, {} striker{} x {} goalie{}, {} cycles per pairing, {} "
       "thread{}\n",
-      c.seed, a.conf.empty() ? "profile " + p.meta.profile : "conf " + a.conf + " (over rcss19)",
-      c.strikers.size(), c.strikers.size() == 1 ? "" : "s", c.goalies.size(),
-      c.goalies.size() == 1 ? "" : "s", c.cycles_per_pairing, c.threads, c.threads == 1 ? "" : "s");
+      c.seed, "profile " + p.meta.profile, c.strikers.size(), c.strikers.size() == 1 ? "" : "s",
+      c.goalies.size(), c.goalies.size() == 1 ? "" : "s", c.cycles_per_pairing, c.threads,
+      c.threads == 1 ? "" : "s");
   std::fflush(stdout);
 
   const bool tty = isatty(STDERR_FILENO) != 0;
@@ -484,6 +494,16 @@ void RunBreakaway(const BreakawayArgs& a) {
              pairings == 1 ? "" : "s", simulated, r.seconds,
              r.seconds > 0.0 ? static_cast<double>(simulated) / r.seconds : 0.0);
   if (!p.out.empty()) fmt::print("wrote {} and {}\n", json, csv);
+  if (!p.trials.empty()) {
+    const bool jsonl = fs::path(p.trials).extension() == ".jsonl";
+    try {
+      experiment::WriteFileAtomic(p.trials, jsonl ? experiment::TrialsJsonl(c, r.trials)
+                                                  : experiment::TrialsCsv(c, r.trials));
+    } catch (const std::runtime_error& e) {
+      throw InputError(fmt::format("--trials: {}", e.what()));
+    }
+    fmt::print("wrote {} ({} trials)\n", p.trials, r.trials.size());
+  }
   std::fflush(stdout);
 
   if (!p.rcg.empty()) {
@@ -518,15 +538,7 @@ void AddBreakaway(CLI::App& app) {
       ->delimiter('\0')
       ->expected(1, CLI::detail::expected_max_vector_size)
       ->default_str("all");
-  CLI::Option* profile =
-      sub->add_option("--profile", a->profile,
-                      "Parameter profile: era1999 (the paper's rcssserver) or rcss19")
-          ->type_name("NAME")
-          ->capture_default_str();
-  CLI::Option* conf =
-      sub->add_option("--conf", a->conf, "A server.conf applied over the rcss19 defaults")
-          ->type_name("FILE");
-  profile->excludes(conf);
+  AddSimOptions(*sub, a->sim);
   sub->add_option("--cycles", a->cycles, "Simulator cycles per pairing (the paper: 10000)")
       ->type_name("N")
       ->capture_default_str();
@@ -542,6 +554,15 @@ void AddBreakaway(CLI::App& app) {
   sub->add_option("--trial-limit", a->trial_limit, "Cycles after which a trial is a timeout")
       ->type_name("N")
       ->capture_default_str();
+  sub->add_option("--reset-cycles", a->reset_cycles,
+                  "Cycles of pause between two trials, as a trainer resetting the field takes "
+                  "(default: " + std::to_string(experiment::TrialSetup{}.reset_cycles) + ")")
+      ->type_name("N");
+  sub->add_option("--trials", a->trials,
+                  "Write one row per trial (pairing, seed, start, outcome, cause, the model's "
+                  "shot-margin, cycles-to-steal and shot speed at the decision, the speed "
+                  "kicked, ...) to FILE.csv or FILE.jsonl")
+      ->type_name("FILE");
   sub->add_flag("--list", a->list,
                 "List the strategies, their parameters and the aliases, and exit");
   sub->add_option("--out", a->out, "Write DIR/breakaway.json and DIR/breakaway.csv")

@@ -4,6 +4,7 @@
 #include "commands.h"
 #include "imbbop/sim/params.h"
 #include "imbbop/sim/step.h"
+#include "sim_options.h"
 
 namespace imbbop::cli {
 
@@ -12,31 +13,28 @@ void AddDemo(CLI::App& app) {
       "demo",
       "A short demonstration of the simulator: a player kicks the ball toward the right goal\n"
       "as hard as it can and runs after it, printed per cycle (ball, player, stamina).");
-  auto profile = std::make_shared<std::string>("rcss19");
+  auto sim = std::make_shared<SimOptions>();
+  sim->profiles = {"rcss19"};
   auto cycles = std::make_shared<int>(20);
   auto seed = std::make_shared<std::uint64_t>(1);
   auto noise = std::make_shared<bool>(false);
-  cmd->add_option("--profile", *profile, "parameter profile: rcss19 or era1999")
-      ->capture_default_str();
+  AddSimOptions(*cmd, *sim);
   cmd->add_option("--cycles", *cycles, "cycles to simulate")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
   cmd->add_option("--seed", *seed, "random seed (noise)")->capture_default_str();
   cmd->add_flag("--noise", *noise, "keep the profile's noise on (default: noise off)");
-  cmd->callback([profile, cycles, seed, noise] {
-    Params params;
-    try {
-      params = Params::Profile(*profile);
-    } catch (const std::invalid_argument& e) {
-      throw InputError(e.what());
-    }
+  cmd->callback([sim, cycles, seed, noise] {
+    const SimParams sp = BuildParams(*sim, sim->profiles.front());
+    PrintWarnings(sp.warnings);
+    Params params = sp.params;
     if (!*noise) params.ball_rand = params.player_rand = params.kick_rand = 0.0;
     World w = MakeWorld(params, *seed);
     w.play_mode = PlayMode::kPlayOn;
     AddPlayer(params, w, Side::kLeft, 9, false, {20.0, 0.0}, 0.0);
     TrainerMoveBall(w, {20.7, 0.0});
     const int slot = SlotOf(Side::kLeft, 9);
-    fmt::print("imbbop demo: profile {}, seed {}, noise {}\n", params.profile, *seed,
+    fmt::print("imbbop demo: profile {}, seed {}, noise {}\n", sp.description, *seed,
                *noise ? "on" : "off");
     fmt::print("{:>5} {:>9} {:>9} {:>8} {:>8} | {:>9} {:>9} {:>7} {:>8}  {}\n", "cycle", "ball.x",
                "ball.y", "ball.vx", "|v|", "player.x", "player.y", "body", "stamina", "command");

@@ -39,6 +39,7 @@
 #include "imbbop/sim/params.h"
 #include "imbbop/sim/play_mode.h"
 #include "python.h"
+#include "sim_options.h"
 #include "svg.h"
 
 namespace imbbop::cli {
@@ -52,7 +53,7 @@ struct ShotArgs {
   std::string goalie;
   std::string shooter;
   std::vector<std::string> teammates;
-  std::string profile = "rcss19";
+  SimOptions sim{{"rcss19"}, {}, {}, {}};  // --profile, --conf, --set
   std::string rule = "closest";
   std::string bound = "speed";
   std::string attack = "left";
@@ -74,6 +75,8 @@ struct ShotArgs {
 // the validated situation
 struct Situation {
   Params params;
+  std::string profile;                // what made params, e.g. "rcss19 + set ball_decay=0.9"
+  std::vector<std::string> warnings;  // about the parameters, shown once the input is known good
   std::string rule_name;
   std::string bound_name;
   std::string attack_name;
@@ -151,10 +154,11 @@ std::string Extension(const std::string& path) {
 
 Situation Validate(const ShotArgs& a) {
   Situation s;
-  try {
-    s.params = Params::Profile(a.profile);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(fmt::format("--profile: {}", e.what()));
+  {
+    SimParams sp = BuildParams(a.sim, a.sim.profiles.front());
+    s.params = std::move(sp.params);
+    s.profile = std::move(sp.description);
+    s.warnings = std::move(sp.warnings);
   }
   if (a.rule == "closest") {
     s.options.rule = model::BlockingRule::kClosestPoint;
@@ -305,8 +309,8 @@ void PrintText(const Situation& s, const Outcome& o, const std::string& picture)
   const model::ShotEval& e = o.shot;
   const int unseen = s.holder.goalie.unseen_cycles;
   fmt::print("parameters\n");
-  fmt::print("  profile {}   rule {}   bound {}   attack {} (goal at x = {:+.1f})\n",
-             s.params.profile, s.rule_name, s.bound_name, s.attack_name, GoalX(s));
+  fmt::print("  profile {}   rule {}   bound {}   attack {} (goal at x = {:+.1f})\n", s.profile,
+             s.rule_name, s.bound_name, s.attack_name, GoalX(s));
   fmt::print("  shot {}   goalie reach {:.2f} m   better-shot threshold {} cycles\n", SpeedText(s),
              s.reach, Cycles(s.threshold));
   fmt::print("  ball {}   shooter {}\n", Pos(s.holder.ball), Pos(s.shooter));
@@ -428,7 +432,7 @@ json ToJson(const Situation& s, const Outcome& o, const std::string& picture) {
   const model::BreakawayExplain& br = o.breakaway;
   json j = {
       {"params",
-       {{"profile", s.params.profile},
+       {{"profile", s.profile},
         {"rule", s.rule_name},
         {"bound", s.bound_name},
         {"attack", s.attack_name},
@@ -674,7 +678,7 @@ svg::Drawing Draw(const Situation& s, const Outcome& o) {
   d.Text({lx + 14, y}, "imbbop shot", Font(17, "#111111", true));
   y += 20;
   d.Text({lx + 14, y},
-         fmt::format("profile {}, rule {}, bound {}", s.params.profile, s.rule_name, s.bound_name),
+         fmt::format("profile {}, rule {}, bound {}", s.profile, s.rule_name, s.bound_name),
          Font(11, "#444444"));
   y += 16;
   d.Text({lx + 14, y},
@@ -858,6 +862,7 @@ void WritePicture(const Situation& s, const Outcome& o, const std::string& path)
 
 void RunShot(const ShotArgs& a) {
   const Situation s = Validate(a);
+  PrintWarnings(s.warnings);
   const Outcome o = Evaluate(s);
   // the picture first, so a failure leaves stdout empty
   if (!a.picture.empty()) WritePicture(s, o, a.picture);
@@ -906,9 +911,7 @@ void AddShot(CLI::App& app) {
                   "A teammate's position X,Y (m), for better-shot; repeatable")
       ->type_name("X,Y")
       ->allow_extra_args(false);
-  sub->add_option("--profile", a->profile, "Parameter profile: rcss19 or era1999")
-      ->type_name("NAME")
-      ->capture_default_str();
+  AddSimOptions(*sub, a->sim);
   sub->add_option("--rule", a->rule, "Blocking-point rule: closest or first")
       ->type_name("NAME")
       ->capture_default_str();

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "imbbop/agent/belief.h"
+#include "imbbop/model/kick.h"
 #include "imbbop/sim/params.h"
 #include "imbbop/sim/step.h"
 
@@ -34,12 +35,22 @@ BodyCommand Intercept(const Params& params, const Belief& b, double reach);
 BodyCommand KickToward(const Params& params, const PlayerBelief& me, const BallBelief& ball,
                        Vec2 target, double speed, double* achieved = nullptr);
 
-// The hardest shot at target: one kick when that is (nearly) as fast as two, else (when
-// allow_setup) a first kick that puts the ball where the second can be harder (final receives
-// which). A shot takes at most one set-up kick: call with allow_setup false after one.
-// Precondition: the ball is kickable.
-BodyCommand ShootAt(const Params& params, const Belief& b, Vec2 target, bool* final_kick,
-                    bool allow_setup = true);
+// The kicker state of the agent and the ball it believes in, for the kick planner.
+model::KickState KickStateOf(const Belief& b);
+
+// The hard shot at target (the paper: "position the ball and kick it with high power in a chosen
+// direction in 4 or fewer simulator cycles"): this cycle's kick of planner's plan of at most
+// max_kicks kicks from the believed state (plan, if given, receives it). Re-plan every cycle
+// with the kicks left; kNone when the ball is not kickable.
+BodyCommand HardShot(const model::KickPlanner& planner, const Belief& b, Vec2 target,
+                     int max_kicks, model::ShotPlan* plan = nullptr);
+
+// The next kick of the hard shot committed (a plan from HardShot) after kicks_done kicks: to its
+// next set-up spot, or the final kick; if noise put its next spot out of reach, a new plan with
+// the kicks left (plan receives what is executed from now on, replanned whether it is new).
+BodyCommand FollowShot(const model::KickPlanner& planner, const Belief& b,
+                       const model::ShotPlan& committed, int kicks_done, Vec2 target,
+                       model::ShotPlan* plan, bool* replanned);
 
 // Dribble toward target: when the ball is kickable, a short kick ahead (speed m/cycle), turned
 // up to 20 deg away from the nearest opponent when it is near the line; else run onto the ball.

@@ -28,6 +28,10 @@ struct ShotRecord {
   double goal_distance = 0.0;    // m, ball to the goal centre when it decided
   double shot_margin = 0.0;      // cycles, the model's shot-margin then (kNever if not computed)
   double cycles_to_steal = 0.0;  // cycles, the goalie's then
+  double model_speed = 0.0;      // m/cycle, the speed the shot plan rated by the model predicts
+  int model_kicks = 0;           // kicks that plan takes
+  int kicks = 0;                 // kick commands sent for the shot so far
+  int release_time = -1;         // cycle of the final kick (-1: not yet, or the shot was lost)
 };
 
 // An agent: one player's decision maker. Strategies never read the World, only the Belief.
@@ -80,11 +84,18 @@ const std::vector<StrategyInfo>& Strategies();
 const std::vector<std::pair<std::string, std::string>>& Aliases();
 
 // Parses "name", "name(k=v,...)" or an alias for role ("striker"/"goalie"); throws
-// StrategyError for an unknown name, a name of the other role, an unknown parameter, a value
-// that is not a number or out of range, or malformed syntax.
+// StrategyError for an unknown name, a name of the other role, an unknown parameter, a
+// parameter given twice, a value that is not a number or out of range, malformed syntax, or a
+// range (LO:HI:STEP stands for several strategies: ParseStrategyList expands it).
 StrategySpec ParseStrategy(std::string_view text, std::string_view role);
 
-// Parses a comma-free list: "all" gives the paper's set for role (s1..s5 or g1..g3).
+// Parses a list of specs, one per item: "all" gives the paper's set for role (the aliases that
+// name a strategy of that role: s1..s5 or g1..g3), and a parameter value LO:HI:STEP is a sweep
+// expanding to LO, LO+STEP, ... up to HI (included when on the grid), every combination of a
+// spec's sweeps in the registry's parameter order, the last varying fastest, each value
+// rounded to 12 significant digits and checked like a plain value. Throws StrategyError as
+// ParseStrategy does, for STEP <= 0, LO > HI, more than 10,000 combinations in one spec, or one
+// strategy given twice (by alias or in full).
 std::vector<StrategySpec> ParseStrategyList(const std::vector<std::string>& items,
                                             std::string_view role);
 

@@ -4,9 +4,11 @@
 // per 10,000 cycles).
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <string_view>
 #include <vector>
 
 #include "imbbop/agent/strategy.h"
@@ -23,6 +25,7 @@ struct TrialSetup {
   double goalie_depth = 1.0;           // m, the goalie starts this far in front of the goal centre
   int trial_cycle_limit = 300;         // cycles after which a trial ends as a timeout
   bool recover_stamina = true;         // the trainer restores stamina at every trial's start
+  int reset_cycles = 0;                // cycles of pause (nothing moves) between two trials
   std::int64_t shard_cycles = 100000;  // a pairing's budget is simulated in shards this long
 };
 
@@ -34,6 +37,60 @@ enum class Outcome : std::uint8_t {
   kTimeout,  // trial_cycle_limit cycles without an end
 };
 
+// Why a trial ended, in detail (each refines one Outcome).
+enum class Cause : std::uint8_t {
+  kGoal,                // kGoal
+  kCaughtBeforeShot,    // kCaught: the goalie took the ball before the striker shot
+  kCaughtFromShot,      // kCaught: caught from the shot, no touch or post in between
+  kCaughtAfterRebound,  // kCaught: caught after the shot hit a post or bounced off a player
+  kWide,                // kMissed: the shot crossed the goal line outside the goal
+  kPost,                // kMissed: the shot hit a post, then left the pitch
+  kOutOfPlay,           // kMissed: any other end of play (touchline, before a shot, a fault)
+  kTimeout,             // kTimeout
+};
+inline constexpr int kCauseCount = 8;
+
+// "goal", "caught_before_shot", "caught_from_shot", "caught_after_rebound", "wide", "post",
+// "out_of_play", "timeout".
+std::string_view CauseName(Cause c);
+// The Outcome a Cause refines.
+Outcome OutcomeOf(Cause c);
+// "goal", "caught", "missed", "timeout".
+std::string_view OutcomeName(Outcome o);
+
+// Calibration bins of the shot-margin at the decision (cycles): bin 0 holds margins <=
+// kMarginBinMin, then one bin per whole cycle up to >= kMarginBinMax; the last bin holds
+// decisions without a finite margin (no goalie, or the ball never reaches the goal).
+inline constexpr int kMarginBinMin = -5;
+inline constexpr int kMarginBinMax = 10;
+inline constexpr int kMarginBins = kMarginBinMax - kMarginBinMin + 2;
+// The calibration bin of a shot-margin (cycles; non-finite: the last bin).
+int MarginBin(double shot_margin);
+
+// One trial, as --trials writes it: everything needed to audit the model's decision.
+struct TrialRecord {
+  std::uint32_t cell = 0;        // the pairing (row-major: striker * goalies + goalie)
+  std::uint32_t shard = 0;       // the budget shard it ran in
+  std::uint32_t index = 0;       // the trial's index within its shard
+  std::uint64_t seed = 0;        // the world's seed at the trial's start (replays the trial)
+  int start_time = 0;            // cycle of the world clock at the start (its place in a log)
+  double start_x = 0.0;          // m, the ball's start
+  double start_y = 0.0;          // m
+  Cause cause = Cause::kTimeout;  // how it ended
+  int cycles = 0;                // cycles from the start to the end
+  bool shot = false;             // the striker decided to shoot
+  int decision_cycle = -1;       // cycles from the start to the decision (-1: no shot)
+  double decision_distance = 0;  // m, ball to the goal centre at the decision
+  double shot_margin = 0;        // cycles, the model's shot-margin at the decision (inf: none)
+  double cycles_to_steal = 0;    // cycles, the goalie's cycles-to-steal at the decision
+  double model_shot_speed = 0;   // m/cycle, the speed the shot plan predicts
+  int model_kicks = 0;           // kicks the shot plan takes
+  double shot_speed = 0;         // m/cycle, the ball's speed as the final kick left it (0: none)
+  int kicks = 0;                 // kick commands from the decision to the ball leaving
+  double goalie_x = 0.0;         // m, where the goalie got the ball (caught; else 0)
+  double goalie_y = 0.0;         // m
+};
+
 // The totals of one striker-goalie pairing.
 struct PairingResult {
   agent::StrategySpec striker, goalie;
@@ -43,7 +100,12 @@ struct PairingResult {
   int goals = 0, caught = 0, missed = 0, timeouts = 0;
   int shots = 0;                   // attempts in which the striker shot
   double shot_distance_sum = 0.0;  // m, sum over shots of the ball's distance to the goal
-  // Adds another run's counts (e.g. a shard of the same pairing) to these.
+  std::array<int, kCauseCount> causes{};         // attempts by Cause
+  std::array<int, kMarginBins> margin_shots{};   // shots by the shot-margin at the decision
+  std::array<int, kMarginBins> margin_goals{};   // of those, goals
+  std::uint64_t trial_hash = 0;  // a fingerprint of every trial (equal: identical trials)
+  // Adds another run's counts (e.g. the next shard of the same pairing) to these; the
+  // fingerprint depends on the order of the runs added.
   void Add(const PairingResult& o) {
     cycles += o.cycles;
     attempts += o.attempts;
@@ -53,6 +115,17 @@ struct PairingResult {
     timeouts += o.timeouts;
     shots += o.shots;
     shot_distance_sum += o.shot_distance_sum;
+    for (int k = 0; k < kCauseCount; ++k) causes[k] += o.causes[k];
+    for (int k = 0; k < kMarginBins; ++k) {
+      margin_shots[k] += o.margin_shots[k];
+      margin_goals[k] += o.margin_goals[k];
+    }
+    trial_hash = CombineHash(trial_hash, o.trial_hash);
+  }
+  // The fingerprint of h followed by v.
+  static std::uint64_t CombineHash(std::uint64_t h, std::uint64_t v) {
+    h ^= v + 0x9e3779b97f4a7c15ULL + (h << 6) + (h >> 2);
+    return h * 0xff51afd7ed558ccdULL;
   }
   // Goals per attempt (0 without attempts).
   double goal_rate() const { return attempts > 0 ? static_cast<double>(goals) / attempts : 0.0; }
@@ -66,18 +139,29 @@ class CycleObserver {
   virtual ~CycleObserver() = default;
   // Called after every step with the world.
   virtual void OnCycle(const World& world) = 0;
-  // Called when a trial ends.
-  virtual void OnTrialEnd(Outcome) {}
+  // Called when a trial ends, with its record.
+  virtual void OnTrialEnd(const TrialRecord&) {}
 };
 
-// The world at the start of a trial: the striker (left 9) and the ball, the goalie (right 1),
-// with the start drawn from the world's generator.
+// The world at the start of a trial, by trainer commands only: the striker (left 9) and the
+// ball, the goalie (right 1), play on, stamina restored, the start drawn from the world's
+// generator.
 void StartTrial(const Params& params, const TrialSetup& setup, World& world);
 
-// Runs one pairing for budget cycles from seed. Allocates nothing per cycle.
+// Runs one pairing for budget cycles from seed: trials one after another, each in a fresh world
+// seeded from (seed, trial index), with setup.reset_cycles of pause after each; a trial the
+// budget cuts off is not counted. trials, if given, receives every counted trial's record.
+// Allocates nothing per cycle (trials aside).
 PairingResult RunPairing(const Params& params, const agent::StrategySpec& striker,
                          const agent::StrategySpec& goalie, std::int64_t budget, std::uint64_t seed,
-                         const TrialSetup& setup = {}, CycleObserver* observer = nullptr);
+                         const TrialSetup& setup = {}, CycleObserver* observer = nullptr,
+                         std::vector<TrialRecord>* trials = nullptr);
+
+// Plays one trial again from its record's seed and start_time: the same record results.
+TrialRecord ReplayTrial(const Params& params, const agent::StrategySpec& striker,
+                        const agent::StrategySpec& goalie, std::uint64_t trial_seed,
+                        int start_time, const TrialSetup& setup = {},
+                        CycleObserver* observer = nullptr);
 
 // A whole study: every striker against every goalie.
 struct StudyConfig {
@@ -87,6 +171,7 @@ struct StudyConfig {
   std::uint64_t seed = 1;
   int threads = 1;
   TrialSetup setup;
+  bool keep_trials = false;  // StudyResult::trials gets one record per trial
   // Called now and then from the calling thread with (cycles done, cycles in all).
   std::function<void(std::int64_t, std::int64_t)> progress;
 };
@@ -94,7 +179,8 @@ struct StudyConfig {
 // The results, strikers x goalies, row-major (cells[i * goalies + j]).
 struct StudyResult {
   std::vector<PairingResult> cells;
-  double seconds = 0.0;  // wall time
+  std::vector<TrialRecord> trials;  // with keep_trials: by cell, then shard, then index
+  double seconds = 0.0;             // wall time
 };
 
 // Runs the study. The results depend only on the config, never on threads: each pairing and

@@ -3,11 +3,13 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <string_view>
 #include <vector>
 
 #include "imbbop/experiment/breakaway.h"
+#include "imbbop/experiment/stats.h"
 
 namespace imbbop::experiment {
 
@@ -20,8 +22,11 @@ struct StudyMeta {
 
 // The study as JSON text: meta, seed, cycles per pairing, setup, every parameter, and per
 // cell striker, goalie, cycles, attempts, goals, caught, missed, timeouts, shots, mean shot
-// distance, goal rate with its Wilson 95% interval; plus pairwise tests between strikers
-// against each goalie (two-proportion z and Fisher exact p-values, Holm-adjusted).
+// distance, goal rate with its Wilson 95% interval, attempts by cause ("causes", CauseName
+// keys), the calibration table ("calibration", CalibrationOf) and the trial fingerprint
+// ("trial_hash", TrialHashHex); the calibration per goalie over all strikers
+// ("calibration_by_goalie"); plus pairwise tests between strikers against each goalie
+// (two-proportion z and Fisher exact p-values, Holm-adjusted).
 std::string StudyJson(const StudyConfig& config, const StudyResult& result, const StudyMeta& meta);
 
 // One pairwise test: strikers a and b (indices into StudyConfig::strikers, a < b) against one
@@ -42,8 +47,48 @@ std::vector<StrikerComparison> CompareStrikers(const StudyConfig& config,
                                                const StudyResult& result);
 
 // One CSV row per cell with a header row: striker,goalie,cycles,attempts,goals,caught,missed,
-// timeouts,goal_rate,wilson_lo,wilson_hi,mean_shot_distance_m.
+// timeouts,goal_rate,wilson_lo,wilson_hi,mean_shot_distance_m, then one column of attempts per
+// Cause named by CauseName (goal,caught_before_shot,...,timeout).
 std::string StudyCsv(const StudyResult& result);
+
+// A calibration bin's label: "<=-5", "-4", ..., "9", ">=10" (cycles of shot-margin), "none".
+std::string MarginBinLabel(int bin);
+
+// One row of a calibration table: shots decided at one shot-margin bin and their goals.
+struct CalibrationRow {
+  int bin = 0;        // MarginBin index, 0..kMarginBins-1
+  std::string label;  // MarginBinLabel(bin)
+  int shots = 0;      // shots decided at this shot-margin (cycles)
+  int goals = 0;      // of those, goals
+  double rate = 0.0;  // goals / shots (0 without shots)
+  Interval wilson;    // Wilson 95% interval of rate
+};
+
+// The calibration table of one cell: every bin, kMarginBins rows.
+std::vector<CalibrationRow> CalibrationOf(const PairingResult& cell);
+
+// One goalie's calibration over all strikers of a study (shot-margin at the decision vs goal
+// rate, summed over the goalie's column).
+struct GoalieCalibration {
+  agent::StrategySpec goalie;        // the goalie
+  std::vector<CalibrationRow> rows;  // every bin, kMarginBins rows
+};
+
+// The calibration per goalie (config.goalies order); throws std::invalid_argument on a shape
+// mismatch.
+std::vector<GoalieCalibration> CalibrationByGoalie(const StudyConfig& config,
+                                                   const StudyResult& result);
+
+// A trial fingerprint as 16 lower-case hex digits.
+std::string TrialHashHex(std::uint64_t hash);
+
+// The outcome breakdown as aligned text: a row per cell (striker, goalie, attempts, then the
+// attempts per Cause by CauseName), for printing after StudyTable.
+std::string CauseTable(const StudyConfig& config, const StudyResult& result);
+
+// The calibration per goalie as aligned text: margin bins down (only bins with shots), per
+// goalie "goals/shots pct%" across.
+std::string CalibrationTable(const StudyConfig& config, const StudyResult& result);
 
 // One cell as "goals/attempts pct% [lo-hi]" (Wilson 95% interval, in %).
 std::string CellText(const PairingResult& cell);

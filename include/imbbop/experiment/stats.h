@@ -17,6 +17,11 @@ struct Interval {
 // {0, 1} for trials == 0; throws unless 0 <= successes <= trials and z > 0 is finite.
 Interval Wilson(int successes, int trials, double z = 1.959963984540054);
 
+// Newcombe's hybrid score interval (his method 10, from two Wilson intervals at z) of the
+// difference of proportions s1/n1 - s2/n2, within [-1, 1]; {-1, 1} if n1 or n2 is 0; throws as
+// Wilson does.
+Interval NewcombeDifference(int s1, int n1, int s2, int n2, double z = 1.959963984540054);
+
 // Standard normal cumulative distribution function P(Z <= x).
 double NormalCdf(double x);
 

@@ -1,6 +1,7 @@
 // Reading and writing parameters in the syntax rcssserver 19 writes (server.conf, player.conf).
 #pragma once
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -31,6 +32,15 @@ void ApplyConfFile(const std::string& path, Params& params, std::vector<std::str
 // header or a command line gives them (e.g. "server::ball_speed_max", "2.7").
 void ApplyOption(std::string_view key, std::string_view value, std::string_view source,
                  Params& params, std::vector<std::string>& warnings);
+
+// Warnings, one line each, for the values in params that have no effect: a server:: parameter
+// the simulator does not simulate (kUnsimulatedParams) whose value differs from base's (the
+// profile's), e.g. "server::half_time = 600 is not simulated (halves come with the full
+// referee); it has no effect", and a key of params.other whose value differs from rcssserver
+// 19's default (the version keys aside). At most max_named are named; one more line counts
+// the rest.
+std::vector<std::string> UnsimulatedWarnings(const Params& params, const Params& base,
+                                             std::size_t max_named = 10);
 
 // params in server.conf syntax, one "# server::name (unit, meaning)" comment and one
 // "server::name = value" line per parameter, then the kept other keys.

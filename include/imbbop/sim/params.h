@@ -87,8 +87,33 @@ enum class ParamCheck { kAny, kPositive, kNonNegative, kUnitInterval, kInteger, 
   X(ckick_margin, 1.0, kNonNegative, "m, corner-kick spot inset from the corner")              \
   X(kick_off_wait, 100.0, kInteger, "cycles before a kick-off is forced (unused in trials)")   \
   X(free_kick_faults, 1.0, kBool, "1: a set-play taker's second touch is a fault")             \
-  X(back_passes, 1.0, kBool, "1: the back-pass rule is on (not yet simulated)")                \
+  X(back_passes, 1.0, kBool, "1: the back-pass rule is on (the referee's catch check)")        \
   X(forbid_kick_off_offside, 1.0, kBool, "1: players are kept in their half at kick-off")
+
+// A parameter of IMBBOP_SERVER_PARAMS that the simulator reads nowhere: any value has no effect.
+struct UnsimulatedParam {
+  std::string_view name;    // as in IMBBOP_SERVER_PARAMS
+  std::string_view reason;  // why it has no effect, e.g. "wind is not simulated"
+};
+
+// Every parameter of IMBBOP_SERVER_PARAMS the simulator does not simulate (src/sim never reads
+// it), with the reason; the command line warns when one is given a value other than the
+// profile's. Keep in step with src/sim when a feature (wind, vision, halves) arrives.
+inline constexpr UnsimulatedParam kUnsimulatedParams[] = {
+    {"ball_weight", "it only matters for wind, which is not simulated"},
+    {"player_weight", "it only matters for wind, which is not simulated"},
+    {"wind_force", "wind is not simulated"},
+    {"wind_dir", "wind is not simulated"},
+    {"wind_rand", "wind is not simulated"},
+    {"visible_angle", "no vision yet; only the game logs' view width shows it"},
+    {"visible_distance", "no vision yet"},
+    {"simulator_step", "the simulator counts cycles, not milliseconds"},
+    {"half_time", "halves come with the full referee"},
+    {"kick_off_wait", "kick-offs are not forced yet"},
+};
+
+// The reason name (without prefix) is not simulated, or "" if it is (or is not a parameter).
+std::string_view UnsimulatedReason(std::string_view name);
 
 struct Params;
 

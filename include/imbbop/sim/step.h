@@ -49,6 +49,7 @@ struct Events {
   Side goal = Side::kNeutral;              // side that scored in this step
   bool caught = false;                     // a goalie caught the ball (this cycle's commands)
   bool out_of_play = false;                // the ball left the pitch (kick-in, corner, goal kick)
+  bool ball_hit_post = false;              // the ball bounced off a goal post
 };
 
 // --- commands: each acts at once on world, as rcssserver does when it receives it ---

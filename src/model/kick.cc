@@ -1,0 +1,462 @@
+#include "imbbop/model/kick.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+#include "imbbop/model/ball.h"
+
+namespace imbbop::model {
+namespace {
+
+constexpr int kMaxKicks = KickPlanner::kMaxKicks;
+constexpr int kRefineLevels = 3;  // halvings of the pattern search around a spot
+
+// the kick-rate factor 1 - 0.25 dir_diff / 180 - 0.25 dist / kickable_margin
+double RateFactor(const Params& p, double dir_diff_rad, double r) {
+  const double dist = std::max(0.0, r - p.player_size - p.ball_size);
+  return 1.0 - 0.25 * dir_diff_rad / kPi - 0.25 * dist / p.kickable_margin;
+}
+
+// the largest acceleration a kick gives at that rate factor (m/cycle^2)
+double AccelAt(const Params& p, double factor) {
+  return std::clamp(p.maxpower * p.kick_power_rate * factor, 0.0, p.ball_accel_max);
+}
+
+// the fastest speed along unit u reachable by adding at most a to velocity v (capped)
+double SpeedAlong(double speed_max, Vec2 v, double a, Vec2 u) {
+  const double along = v.dot(u);
+  const double side = v.cross(u);
+  const double disc = a * a - side * side;
+  if (disc < 0.0) return 0.0;
+  const double s = along + std::sqrt(disc);
+  return s <= 0.0 ? 0.0 : std::min(s, speed_max);
+}
+
+// v rotated by the unit vector r (complex multiplication)
+Vec2 Rotate(Vec2 v, Vec2 r) {
+  return {v.x * r.x - v.y * r.y, v.x * r.y + v.y * r.x};
+}
+
+}  // namespace
+
+// The search for one plan (internal).
+class PlanSearch {
+ public:
+  // the best plan found for one number of kicks
+  struct Best {
+    double speed = 0.0;  // 0: none
+    Vec2 first_accel;    // the first kick's acceleration
+    Vec2 release;        // where the final kick is applied
+    Vec2 velocity;       // the ball's velocity as it leaves
+    int first_spot = -1;  // the first set-up spot (grid index)
+    std::array<Vec2, 3> spots{};  // the set-up spots (body frame, relative to the player)
+    int n_spots = 0;
+    // this plan with the set-up kick accel to spot rel before it
+    void Prepend(Vec2 accel, Vec2 rel) {
+      for (int i = std::min(n_spots, 2); i > 0; --i) spots[i] = spots[i - 1];
+      spots[0] = rel;
+      n_spots = std::min(n_spots + 1, 3);
+      first_accel = accel;
+    }
+  };
+
+  PlanSearch(const KickPlanner& kp, const KickState& s, Vec2 target)
+      : p_(kp.params_), kp_(kp), target_(target), s_(s) {
+    body_u_ = Vec2::FromPolarDeg(1.0, s.body);
+    Vec2 pos = s.player_pos, vel = s.player_vel;
+    for (int k = 0; k < kMaxKicks; ++k) {
+      player_[k] = pos;
+      pos += vel;
+      vel *= p_.player_decay;
+    }
+    vmax2_ = p_.ball_speed_max * p_.ball_speed_max;
+  }
+
+  // where the ball is on spot (unit, r) around the player at cycle k (world, m)
+  Vec2 SpotAt(int k, Vec2 unit, double r) const { return player_[k] + Rotate(unit * r, body_u_); }
+
+  // the final kick from ball b moving at v with acceleration up to a: speed along the line to
+  // the target (0: cannot), and that line's unit vector
+  double Final(Vec2 b, Vec2 v, double a, Vec2* u_out) const {
+    const Vec2 to = target_ - b;
+    const double d = to.r();
+    const Vec2 u = d > 0.0 ? to / d : body_u_;
+    if (u_out != nullptr) *u_out = u;
+    return a > 0.0 ? SpeedAlong(p_.ball_speed_max, v, a, u) : 0.0;
+  }
+
+  // a set-up kick at cycle k from b (moving at v, up to a) to spot (unit, r, ang) at cycle k+1:
+  // false if impossible; else the ball's state there
+  bool SetUp(Vec2 b, Vec2 v, double a, int k, Vec2 unit, double ang, double r, Vec2* spot,
+             Vec2* v_next, double* a_next, Vec2* accel) const {
+    *spot = SpotAt(k + 1, unit, r);
+    const Vec2 vel = *spot - b;
+    *accel = vel - v;
+    if (accel->r2() > a * a || vel.r2() > vmax2_) return false;
+    *v_next = vel * p_.ball_decay;
+    // |ang| within [0, pi] (a refined direction may step just past +-pi)
+    double dd = std::fabs(ang);
+    if (dd > kPi) dd = 2.0 * kPi - dd;
+    *a_next = AccelAt(p_, RateFactor(p_, dd, r));
+    return true;
+  }
+
+  // the fastest two-kick plan from b (moving at v, kick up to a) at cycle k: a set-up kick to
+  // each spot of the grid (or, from launch spot e of direction q, to the spots the launch table
+  // ranks best), then refined by a pattern search around the best one
+  Best TwoKicks(Vec2 b, Vec2 v, double a, int k, int q = -1, int e = -1) const {
+    Best best;
+    int best_i = -1;
+    const bool from_launch = q >= 0 && e >= 0;
+    const int n = from_launch ? KickPlanner::kLaunchFinals : KickPlanner::kSpots;
+    for (int j = 0; j < n; ++j) {
+      const int i = from_launch ? kp_.launch_final_[q][e][j] : j;
+      const KickPlanner::Spot& sp = kp_.spots_[i];
+      Best c;
+      if (TrySpot(b, v, a, k, sp.unit, sp.angle, sp.radius, &c) && c.speed > best.speed) {
+        best = c;
+        best_i = i;
+      }
+    }
+    if (best_i < 0) return best;
+    Vec2 unit = kp_.spots_[best_i].unit;
+    double ang = kp_.spots_[best_i].angle;
+    double r = kp_.spots_[best_i].radius;
+    double dr = 0.16 * p_.kickable_margin;
+    double dth = Deg2Rad(15.0);
+    const double r_lo = p_.player_size + p_.ball_size + 0.04;
+    const double r_hi = p_.kickable_area() - 0.08;
+    for (int level = 0; level < kRefineLevels; ++level) {
+      const Vec2 rot{std::cos(dth), std::sin(dth)};
+      for (int guard = 0; guard < 2; ++guard) {
+        bool moved = false;
+        const Vec2 units[2] = {Rotate(unit, rot), Rotate(unit, {rot.x, -rot.y})};
+        const double angs[2] = {ang + dth, ang - dth};
+        for (int j = 0; j < 2; ++j) {
+          Best c;
+          if (TrySpot(b, v, a, k, units[j], angs[j], r, &c) && c.speed > best.speed) {
+            best = c;
+            unit = units[j];
+            ang = angs[j];
+            moved = true;
+          }
+        }
+        for (const double r2 : {r - dr, r + dr}) {
+          if (r2 < r_lo || r2 > r_hi) continue;
+          Best c;
+          if (TrySpot(b, v, a, k, unit, ang, r2, &c) && c.speed > best.speed) {
+            best = c;
+            r = r2;
+            moved = true;
+          }
+        }
+        if (!moved) break;
+      }
+      dr *= 0.5;
+      dth *= 0.5;
+    }
+    best.first_spot = best_i;
+    return best;
+  }
+
+  // the launch table's index of the shot direction from b
+  int Direction(Vec2 b) const {
+    const double dir = NormalizeDeg((target_ - b).th_deg() - s_.body);
+    const int q =
+        static_cast<int>(std::floor((dir + 180.0) / 5.0 + 0.5)) % KickPlanner::kLaunchDirs;
+    return std::clamp(q, 0, KickPlanner::kLaunchDirs - 1);
+  }
+
+  // the three-kick plan: a set-up kick to one of the best launch spots the ball can reach, then
+  // the fastest two-kick plan from there
+  Best ThreeKicks(Vec2 b, Vec2 v, double a) const {
+    Best best;
+    int tried = 0;
+    const int q = Direction(b);
+    for (const int e : kp_.launch_[q]) {
+      if (tried == KickPlanner::kLaunchSpots) break;
+      const KickPlanner::Spot& sp = kp_.spots_[e];
+      Vec2 spot, v1, accel;
+      double a1 = 0.0;
+      if (!SetUp(b, v, a, 0, sp.unit, sp.angle, sp.radius, &spot, &v1, &a1, &accel)) continue;
+      ++tried;
+      Best c = TwoKicks(spot, v1, a1, 1, q, e);
+      if (c.speed > best.speed) {
+        best = c;
+        best.first_spot = e;
+        best.Prepend(accel, sp.unit * sp.radius);
+      }
+    }
+    return best;
+  }
+
+  // the four-kick plan: a first set-up kick to the spot from which the ball reaches one of the
+  // best launch spots slowest (nearly at rest, as the launch table assumes), then three kicks
+  Best FourKicks(Vec2 b, Vec2 v, double a) const {
+    Best best;
+    int tried = 0;
+    const int q = Direction(b);
+    for (const int e : kp_.launch_[q]) {
+      if (tried == KickPlanner::kLaunchSpots) break;
+      const KickPlanner::Spot& se = kp_.spots_[e];
+      double slowest = 1e300;
+      Vec2 acc0, s2, v2, acc_e, rel_m;
+      double a2 = 0.0;
+      for (int m = 0; m < KickPlanner::kSpots; ++m) {
+        const KickPlanner::Spot& sm = kp_.spots_[m];
+        Vec2 s1, v1, acc, t2, w2, acc1;
+        double a1 = 0.0, b2 = 0.0;
+        if (!SetUp(b, v, a, 0, sm.unit, sm.angle, sm.radius, &s1, &v1, &a1, &acc)) continue;
+        if (!SetUp(s1, v1, a1, 1, se.unit, se.angle, se.radius, &t2, &w2, &b2, &acc1)) continue;
+        if (w2.r2() < slowest) {
+          slowest = w2.r2();
+          acc0 = acc;
+          acc_e = acc1;
+          rel_m = sm.unit * sm.radius;
+          s2 = t2;
+          v2 = w2;
+          a2 = b2;
+        }
+      }
+      if (slowest == 1e300) continue;
+      ++tried;
+      Best c = TwoKicks(s2, v2, a2, 2, q, e);
+      if (c.speed > best.speed) {
+        best = c;
+        best.Prepend(acc_e, se.unit * se.radius);
+        best.Prepend(acc0, rel_m);
+      }
+    }
+    return best;
+  }
+
+  // the lower bound on the arrival of any plan of n kicks: its set-up cycles plus the ball's
+  // travel at ball_speed_max from the kickable edge around where the player will be
+  int ArrivalBound(int n) const {
+    const double d = std::max(0.0, player_[n - 1].dist(target_) - p_.kickable_area());
+    const auto c = BallCycles(p_, p_.ball_speed_max, d);
+    return c ? (n - 1) + std::max(1, *c) : -1;
+  }
+
+  // cycles until a ball leaving release at speed reaches the target, counting n - 1 set-ups
+  int Arrival(const Best& b, int n) const {
+    const auto c = BallCycles(p_, b.speed, b.release.dist(target_));
+    return c ? (n - 1) + std::max(1, *c) : -1;
+  }
+
+ private:
+  // a set-up kick at cycle k to spot (unit, ang, r), then the final kick
+  bool TrySpot(Vec2 b, Vec2 v, double a, int k, Vec2 unit, double ang, double r,
+               Best* out) const {
+    Vec2 spot, v1, accel;
+    double a1 = 0.0;
+    if (!SetUp(b, v, a, k, unit, ang, r, &spot, &v1, &a1, &accel)) return false;
+    Vec2 u;
+    const double sp = Final(spot, v1, a1, &u);
+    if (sp <= 0.0) return false;
+    out->speed = sp;
+    out->release = spot;
+    out->velocity = u * sp;
+    out->n_spots = 0;
+    out->Prepend(accel, unit * r);
+    return true;
+  }
+
+  const Params& p_;
+  const KickPlanner& kp_;
+  Vec2 target_;
+  KickState s_;
+  Vec2 body_u_;
+  double vmax2_ = 0.0;
+  std::array<Vec2, kMaxKicks> player_;
+};
+
+KickPlanner::KickPlanner(const Params& params) : params_(params) {
+  // radii as shares of the ring between touching the body and the kickable edge; directions
+  // 0, +-30, +-60, ..., 180 deg from the body (front first, so ties keep the ball in front)
+  constexpr std::array<double, 3> kRadii = {0.12, 0.45, 0.78};
+  const double inner = params.player_size + params.ball_size;
+  int k = 0;
+  for (const double f : kRadii) {
+    for (int a = 0; a < kSpots / 3; ++a) {
+      const double deg = a == 0 ? 0.0 : (a % 2 == 1 ? 1.0 : -1.0) * 30.0 * ((a + 1) / 2);
+      Spot& s = spots_[k++];
+      s.unit = Vec2::FromPolarDeg(1.0, deg);
+      s.angle = Deg2Rad(deg);
+      s.radius = inner + f * params.kickable_margin;
+      s.accel = AccelAt(params, RateFactor(params, std::fabs(Deg2Rad(NormalizeDeg(deg))), s.radius));
+    }
+  }
+  // the launch table: a still player facing +x, the ball at rest on spot e, kicked to spot f,
+  // then the final kick along the shot direction
+  const double vmax = params.ball_speed_max;
+  for (int q = 0; q < kLaunchDirs; ++q) {
+    const Vec2 u = Vec2::FromPolarDeg(1.0, q * 5.0 - 180.0);
+    std::array<double, kSpots> value{};
+    for (int e = 0; e < kSpots; ++e) {
+      const Vec2 pe = spots_[e].unit * spots_[e].radius;
+      std::array<double, kSpots> fv{};
+      for (int f = 0; f < kSpots; ++f) {
+        const Vec2 vel = spots_[f].unit * spots_[f].radius - pe;
+        const double len = vel.r();
+        if (len > spots_[e].accel || len > vmax) continue;
+        fv[f] = SpeedAlong(vmax, vel * params.ball_decay, spots_[f].accel, u);
+        value[e] = std::max(value[e], fv[f]);
+      }
+      for (int j = 0; j < kLaunchFinals; ++j) {
+        const int f = static_cast<int>(std::max_element(fv.begin(), fv.end()) - fv.begin());
+        launch_final_[q][e][j] = f;
+        fv[f] = -1.0;
+      }
+    }
+    for (int j = 0; j < kSpots; ++j) {
+      int best = -1;
+      for (int e = 0; e < kSpots; ++e) {
+        if (value[e] >= 0.0 && (best < 0 || value[e] > value[best])) best = e;
+      }
+      launch_[q][j] = best;
+      value[best] = -1.0;
+    }
+  }
+}
+
+ShotPlan KickPlanner::Plan(const KickState& s, Vec2 target, int max_kicks) const {
+  ShotPlan plan;
+  max_kicks = std::clamp(max_kicks, 1, kMaxKicks);
+  const Vec2 rel = s.ball_pos - s.player_pos;
+  const double a0 = KickAccelMax(params_, rel, Vec2::FromPolarDeg(1.0, s.body));
+  if (a0 <= 0.0) return plan;
+  const PlanSearch search(*this, s, target);
+
+  // one kick
+  PlanSearch::Best best;
+  int best_n = 0, best_arrival = -1;
+  {
+    Vec2 u;
+    const double sp = search.Final(s.ball_pos, s.ball_vel, a0, &u);
+    if (sp > 0.0) {
+      best.speed = sp;
+      best.release = s.ball_pos;
+      best.velocity = u * sp;
+      best.first_accel = best.velocity - s.ball_vel;
+      best_n = 1;
+      best_arrival = search.Arrival(best, 1);
+    }
+  }
+  // more kicks, while they can still arrive sooner (or nothing arrives yet)
+  for (int n = 2; n <= max_kicks; ++n) {
+    if (best_arrival >= 0) {
+      const int bound = search.ArrivalBound(n);
+      if (bound >= 0 && bound >= best_arrival) break;
+    }
+    PlanSearch::Best c;
+    if (n == 2) {
+      c = search.TwoKicks(s.ball_pos, s.ball_vel, a0, 0);
+    } else if (n == 3) {
+      c = search.ThreeKicks(s.ball_pos, s.ball_vel, a0);
+    } else {
+      c = search.FourKicks(s.ball_pos, s.ball_vel, a0);
+    }
+    if (c.speed <= 0.0) continue;
+    const int arrival = search.Arrival(c, n);
+    const bool better = best_n == 0 ||
+                        (arrival >= 0 && (best_arrival < 0 || arrival < best_arrival)) ||
+                        (arrival < 0 && best_arrival < 0 && c.speed > best.speed);
+    if (better) {
+      best = c;
+      best_n = n;
+      best_arrival = arrival;
+    }
+  }
+  if (best_n == 0) return plan;
+  plan.valid = true;
+  plan.kicks = best_n;
+  plan.first_accel = best.first_accel;
+  KickCommandFor(params_, rel, s.body, best.first_accel, &plan.first_power, &plan.first_dir);
+  plan.release = best.release;
+  plan.velocity = best.velocity;
+  plan.speed = best.speed;
+  plan.arrival = best_arrival;
+  plan.target_dist = best.release.dist(target);
+  for (int i = 0; i < best.n_spots; ++i) plan.spots[i] = best.spots[i];
+  return plan;
+}
+
+ShotPlan KickPlanner::Follow(const KickState& s, const ShotPlan& committed, int first,
+                             Vec2 target) const {
+  ShotPlan plan;
+  const Vec2 rel = s.ball_pos - s.player_pos;
+  const double a0 = KickAccelMax(params_, rel, Vec2::FromPolarDeg(1.0, s.body));
+  const int n_spots = committed.kicks - 1 - first;
+  if (a0 <= 0.0 || n_spots < 0) return plan;
+  const PlanSearch search(*this, s, target);
+  Vec2 b = s.ball_pos, v = s.ball_vel, first_accel;
+  double a = a0;
+  for (int i = 0; i < n_spots; ++i) {
+    const Vec2 unit_r = committed.spots[first + i];
+    const double r = unit_r.r();
+    if (r <= 0.0) return plan;
+    Vec2 spot, v1, accel;
+    double a1 = 0.0;
+    if (!search.SetUp(b, v, a, i, unit_r / r, unit_r.th(), r, &spot, &v1, &a1, &accel)) {
+      return plan;
+    }
+    if (i == 0) first_accel = accel;
+    plan.spots[i] = unit_r;
+    b = spot;
+    v = v1;
+    a = a1;
+  }
+  Vec2 u;
+  const double sp = search.Final(b, v, a, &u);
+  if (sp <= 0.0) return plan;
+  PlanSearch::Best best;
+  best.speed = sp;
+  best.release = b;
+  best.velocity = u * sp;
+  if (n_spots == 0) first_accel = best.velocity - s.ball_vel;
+  plan.valid = true;
+  plan.kicks = n_spots + 1;
+  plan.first_accel = first_accel;
+  KickCommandFor(params_, rel, s.body, first_accel, &plan.first_power, &plan.first_dir);
+  plan.release = b;
+  plan.velocity = best.velocity;
+  plan.speed = sp;
+  plan.arrival = search.Arrival(best, plan.kicks);
+  plan.target_dist = b.dist(target);
+  return plan;
+}
+
+double KickAccelMax(const Params& params, Vec2 rel, Vec2 body_unit) {
+  const double r = rel.r();
+  if (r > params.kickable_area()) return 0.0;
+  const double c = r > 0.0 ? std::clamp(rel.dot(body_unit) / r, -1.0, 1.0) : 1.0;
+  return AccelAt(params, RateFactor(params, std::acos(c), r));
+}
+
+void KickCommandFor(const Params& params, Vec2 rel, double body, Vec2 accel, double* power,
+                    double* dir) {
+  const double r = rel.r();
+  const Vec2 bu = Vec2::FromPolarDeg(1.0, body);
+  const double c = r > 0.0 ? std::clamp(rel.dot(bu) / r, -1.0, 1.0) : 1.0;
+  const double rate = params.kick_power_rate * RateFactor(params, std::acos(c), r);
+  *power = rate > 0.0 ? std::min(accel.r() / rate, params.maxpower) : params.maxpower;
+  *dir = NormalizeDeg(accel.th_deg() - body);
+}
+
+ShotPlan PlanShot(const Params& params, const KickState& s, Vec2 target, int max_kicks) {
+  return KickPlanner(params).Plan(s, target, max_kicks);
+}
+
+double KickNoiseAngle(const Params& params, double speed, double ball_speed) {
+  if (params.kick_rand <= 0.0 || !(speed > 0.0)) return 0.0;
+  // rcssserver's kick noise: a vector of length up to kick_rand * power / maxpower *
+  // (pos_rate + speed_rate), pos_rate up to 1 at the kickable edge behind the player
+  const double speed_rate = 0.5 + 0.5 * ball_speed / (params.ball_speed_max * params.ball_decay);
+  const double max_rand = params.kick_rand * (1.0 + speed_rate);
+  if (max_rand >= speed) return 90.0;
+  return Rad2Deg(std::asin(max_rand / speed));
+}
+
+}  // namespace imbbop::model
