@@ -4,6 +4,7 @@
 
 #include "imbbop/agent/strategy.h"
 #include "imbbop/experiment/breakaway.h"
+#include "imbbop/experiment/trials.h"
 
 namespace imbbop {
 namespace {
@@ -50,6 +51,27 @@ BENCHMARK(BM_PaperStudy)
     ->ArgName("threads")
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
+
+// the same on one thread with every trial's record kept (imbbop breakaway --trials), and the
+// records written as CSV
+void BM_PaperStudyWithTrials(benchmark::State& state) {
+  experiment::StudyConfig cfg;
+  cfg.strikers = agent::ParseStrategyList({"all"}, "striker");
+  cfg.goalies = agent::ParseStrategyList({"all"}, "goalie");
+  cfg.cycles_per_pairing = 10000;
+  cfg.keep_trials = true;
+  std::size_t trials = 0;
+  for (auto _ : state) {
+    const auto r = experiment::RunStudy(cfg);
+    const std::string csv = experiment::TrialsCsv(cfg, r.trials);
+    benchmark::DoNotOptimize(csv.data());
+    trials += r.trials.size();
+    ++cfg.seed;
+  }
+  state.counters["trials/s"] =
+      benchmark::Counter(static_cast<double>(trials), benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_PaperStudyWithTrials)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace
 }  // namespace imbbop

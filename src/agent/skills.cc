@@ -115,8 +115,8 @@ model::KickState KickStateOf(const Belief& b) {
   return {me.pos, me.vel, me.body, b.ball.pos, b.ball.vel};
 }
 
-BodyCommand HardShot(const model::KickPlanner& planner, const Belief& b, Vec2 target,
-                     int max_kicks, model::ShotPlan* plan) {
+BodyCommand HardShot(const model::KickPlanner& planner, const Belief& b, Vec2 target, int max_kicks,
+                     model::ShotPlan* plan) {
   const model::ShotPlan p = planner.Plan(KickStateOf(b), target, max_kicks);
   if (plan != nullptr) *plan = p;
   if (!p.valid) return {};

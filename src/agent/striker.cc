@@ -85,9 +85,8 @@ PlayerCommands Striker::Act(const Params& params, const Belief& b) {
       const Vec2 t = shots.targets()[i];
       const Vec2 path = t - b.ball.pos;
       const double len = path.r();
-      const double s = len > 0.0 ? std::clamp((b.players[g].pos - b.ball.pos).dot(path) / len,
-                                              0.0, len)
-                                 : 0.0;
+      const double s =
+          len > 0.0 ? std::clamp((b.players[g].pos - b.ball.pos).dot(path) / len, 0.0, len) : 0.0;
       const double d = len > 0.0 ? b.players[g].pos.dist(b.ball.pos + path * (s / len)) : 0.0;
       if (d > best) {
         best = d;
@@ -117,11 +116,12 @@ PlayerCommands Striker::Act(const Params& params, const Belief& b) {
   // at it, shoot regardless
   if (across_y_ == 0.0) across_y_ = b.ball.pos.y > 0.0 ? -options_.across_y : options_.across_y;
   const Vec2 across{goal.x - sign * options_.across_x, across_y_};
-  const bool at_end = b.ball.pos.dist(across) < options_.end_radius ||
-                      sign * b.ball.pos.x > goal.x * sign - 3.0;
+  const bool at_end =
+      b.ball.pos.dist(across) < options_.end_radius || sign * b.ball.pos.x > goal.x * sign - 3.0;
   if (c.plan.valid && (ShouldShoot(c) || at_end)) {
-    shot_ = ShotRecord{b.time,         c.goal_distance, c.shot_margin, c.cycles_to_steal,
-                       c.plan.speed,   c.plan.kicks,    0,             -1};
+    shot_ = ShotRecord{
+        b.time, c.goal_distance, c.shot_margin, c.cycles_to_steal, c.plan.speed, c.plan.kicks, 0,
+        -1};
     target_ = c.shot_target;
     committed_ = c.plan;
     kicks_done_ = 1;

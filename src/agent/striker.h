@@ -16,11 +16,11 @@ namespace imbbop::agent::detail {
 
 // How the breakaway striker plays (the behaviour's constants, shared by every strategy).
 struct StrikerOptions {
-  int max_shot_kicks = 4;       // kicks a hard shot may take (the paper: "4 or fewer cycles")
-  double across_x = 6.0;        // m before the goal line: the dribble's end point ...
-  double across_y = 4.0;        // m ... this far across the goal's axis, away from the start
-  double end_radius = 2.0;      // m: within this of the end point (or 3 m from the line) shoot
-  double dribble_speed = 1.2;   // m/cycle, the fastest dribble kick
+  int max_shot_kicks = 4;      // kicks a hard shot may take (the paper: "4 or fewer cycles")
+  double across_x = 6.0;       // m before the goal line: the dribble's end point ...
+  double across_y = 4.0;       // m ... this far across the goal's axis, away from the start
+  double end_radius = 2.0;     // m: within this of the end point (or 3 m from the line) shoot
+  double dribble_speed = 1.2;  // m/cycle, the fastest dribble kick
 };
 
 // What a striker decides from, computed once per cycle while it has the ball.

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <cstring>
-#include <chrono>
 #include <mutex>
 #include <thread>
 
@@ -88,12 +88,12 @@ class TrialTracker {
       rec_.goalie_y = w.ball.pos.y;
     } else if (w.play_mode != PlayMode::kPlayOn) {
       // over the attacked goal line outside the goal: a goal kick, or a corner off the goalie
-      const bool over_goal_line = w.play_mode == PlayMode::kGoalKickRight ||
-                                  w.play_mode == PlayMode::kCornerKickLeft;
-      rec_.cause = !released_          ? Cause::kOutOfPlay
-                   : post_             ? Cause::kPost
-                   : over_goal_line    ? Cause::kWide
-                                       : Cause::kOutOfPlay;
+      const bool over_goal_line =
+          w.play_mode == PlayMode::kGoalKickRight || w.play_mode == PlayMode::kCornerKickLeft;
+      rec_.cause = !released_       ? Cause::kOutOfPlay
+                   : post_          ? Cause::kPost
+                   : over_goal_line ? Cause::kWide
+                                    : Cause::kOutOfPlay;
     } else if (rec_.cycles >= setup.trial_cycle_limit) {
       rec_.cause = Cause::kTimeout;
     } else {
@@ -310,8 +310,8 @@ PairingResult RunPairing(const Params& params, const agent::StrategySpec& strike
 }
 
 TrialRecord ReplayTrial(const Params& params, const agent::StrategySpec& striker,
-                        const agent::StrategySpec& goalie, std::uint64_t trial_seed,
-                        int start_time, const TrialSetup& setup, CycleObserver* observer) {
+                        const agent::StrategySpec& goalie, std::uint64_t trial_seed, int start_time,
+                        const TrialSetup& setup, CycleObserver* observer) {
   TrialRunner runner(params, striker, goalie, setup);
   TrialRecord rec;
   std::int64_t used = 0;

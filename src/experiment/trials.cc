@@ -78,11 +78,14 @@ std::string CsvValue(const json& v) {
 
 const std::vector<std::string>& TrialColumns() {
   static const std::vector<std::string> kColumns = {
-      "pairing",         "striker",          "goalie",      "trial_index",      "shard",
-      "seed",            "start_time",       "start_x",     "start_y",          "outcome",
-      "cause",           "cycles",           "shot",        "decision_cycle",   "decision_distance",
-      "shot_margin",     "cycles_to_steal",  "model_shot_speed", "model_kicks", "shot_speed",
-      "kicks",           "goalie_x",         "goalie_y"};
+      "pairing",     "striker",         "goalie",
+      "trial_index", "shard",           "seed",
+      "start_time",  "start_x",         "start_y",
+      "outcome",     "cause",           "cycles",
+      "shot",        "decision_cycle",  "decision_distance",
+      "shot_margin", "cycles_to_steal", "model_shot_speed",
+      "model_kicks", "shot_speed",      "kicks",
+      "goalie_x",    "goalie_y"};
   return kColumns;
 }
 

@@ -45,11 +45,11 @@ class PlanSearch {
  public:
   // the best plan found for one number of kicks
   struct Best {
-    double speed = 0.0;  // 0: none
-    Vec2 first_accel;    // the first kick's acceleration
-    Vec2 release;        // where the final kick is applied
-    Vec2 velocity;       // the ball's velocity as it leaves
-    int first_spot = -1;  // the first set-up spot (grid index)
+    double speed = 0.0;           // 0: none
+    Vec2 first_accel;             // the first kick's acceleration
+    Vec2 release;                 // where the final kick is applied
+    Vec2 velocity;                // the ball's velocity as it leaves
+    int first_spot = -1;          // the first set-up spot (grid index)
     std::array<Vec2, 3> spots{};  // the set-up spots (body frame, relative to the player)
     int n_spots = 0;
     // this plan with the set-up kick accel to spot rel before it
@@ -105,7 +105,7 @@ class PlanSearch {
   // the fastest two-kick plan from b (moving at v, kick up to a) at cycle k: a set-up kick to
   // each spot of the grid (or, from launch spot e of direction q, to the spots the launch table
   // ranks best), then refined by a pattern search around the best one
-  Best TwoKicks(Vec2 b, Vec2 v, double a, int k, int q = -1, int e = -1) const {
+  Best TwoKicks(Vec2 b, Vec2 v, double a, int k, int q = -1, int e = -1, bool refine = true) const {
     Best best;
     int best_i = -1;
     const bool from_launch = q >= 0 && e >= 0;
@@ -119,7 +119,7 @@ class PlanSearch {
         best_i = i;
       }
     }
-    if (best_i < 0) return best;
+    if (best_i < 0 || !refine) return best;
     Vec2 unit = kp_.spots_[best_i].unit;
     double ang = kp_.spots_[best_i].angle;
     double r = kp_.spots_[best_i].radius;
@@ -174,6 +174,8 @@ class PlanSearch {
     Best best;
     int tried = 0;
     const int q = Direction(b);
+    Vec2 best_spot, best_v1, best_accel;
+    double best_a1 = 0.0;
     for (const int e : kp_.launch_[q]) {
       if (tried == KickPlanner::kLaunchSpots) break;
       const KickPlanner::Spot& sp = kp_.spots_[e];
@@ -181,13 +183,23 @@ class PlanSearch {
       double a1 = 0.0;
       if (!SetUp(b, v, a, 0, sp.unit, sp.angle, sp.radius, &spot, &v1, &a1, &accel)) continue;
       ++tried;
-      Best c = TwoKicks(spot, v1, a1, 1, q, e);
+      Best c = TwoKicks(spot, v1, a1, 1, q, e, /*refine=*/false);
       if (c.speed > best.speed) {
         best = c;
         best.first_spot = e;
-        best.Prepend(accel, sp.unit * sp.radius);
+        best_spot = spot;
+        best_v1 = v1;
+        best_a1 = a1;
+        best_accel = accel;
       }
     }
+    if (best.first_spot < 0) return best;
+    // the last set-up kick of the best refined
+    const int e = best.first_spot;
+    const Best refined = TwoKicks(best_spot, best_v1, best_a1, 1, q, e, /*refine=*/true);
+    if (refined.speed > best.speed) best = refined;
+    best.first_spot = e;
+    best.Prepend(best_accel, kp_.spots_[e].unit * kp_.spots_[e].radius);
     return best;
   }
 
@@ -197,6 +209,8 @@ class PlanSearch {
     Best best;
     int tried = 0;
     const int q = Direction(b);
+    Vec2 best_s2, best_v2, best_acc0, best_acc_e, best_rel_m;
+    double best_a2 = 0.0;
     for (const int e : kp_.launch_[q]) {
       if (tried == KickPlanner::kLaunchSpots) break;
       const KickPlanner::Spot& se = kp_.spots_[e];
@@ -204,6 +218,7 @@ class PlanSearch {
       Vec2 acc0, s2, v2, acc_e, rel_m;
       double a2 = 0.0;
       for (int m = 0; m < KickPlanner::kSpots; ++m) {
+        if (!kp_.reaches_[m][e]) continue;  // not even from rest by a still player
         const KickPlanner::Spot& sm = kp_.spots_[m];
         Vec2 s1, v1, acc, t2, w2, acc1;
         double a1 = 0.0, b2 = 0.0;
@@ -221,13 +236,25 @@ class PlanSearch {
       }
       if (slowest == 1e300) continue;
       ++tried;
-      Best c = TwoKicks(s2, v2, a2, 2, q, e);
+      Best c = TwoKicks(s2, v2, a2, 2, q, e, /*refine=*/false);
       if (c.speed > best.speed) {
         best = c;
-        best.Prepend(acc_e, se.unit * se.radius);
-        best.Prepend(acc0, rel_m);
+        best.first_spot = e;
+        best_s2 = s2;
+        best_v2 = v2;
+        best_a2 = a2;
+        best_acc0 = acc0;
+        best_acc_e = acc_e;
+        best_rel_m = rel_m;
       }
     }
+    if (best.first_spot < 0) return best;
+    const int e = best.first_spot;
+    const Best refined = TwoKicks(best_s2, best_v2, best_a2, 2, q, e, /*refine=*/true);
+    if (refined.speed > best.speed) best = refined;
+    best.first_spot = e;
+    best.Prepend(best_acc_e, kp_.spots_[e].unit * kp_.spots_[e].radius);
+    best.Prepend(best_acc0, best_rel_m);
     return best;
   }
 
@@ -247,8 +274,7 @@ class PlanSearch {
 
  private:
   // a set-up kick at cycle k to spot (unit, ang, r), then the final kick
-  bool TrySpot(Vec2 b, Vec2 v, double a, int k, Vec2 unit, double ang, double r,
-               Best* out) const {
+  bool TrySpot(Vec2 b, Vec2 v, double a, int k, Vec2 unit, double ang, double r, Best* out) const {
     Vec2 spot, v1, accel;
     double a1 = 0.0;
     if (!SetUp(b, v, a, k, unit, ang, r, &spot, &v1, &a1, &accel)) return false;
@@ -285,39 +311,46 @@ KickPlanner::KickPlanner(const Params& params) : params_(params) {
       s.unit = Vec2::FromPolarDeg(1.0, deg);
       s.angle = Deg2Rad(deg);
       s.radius = inner + f * params.kickable_margin;
-      s.accel = AccelAt(params, RateFactor(params, std::fabs(Deg2Rad(NormalizeDeg(deg))), s.radius));
+      s.accel =
+          AccelAt(params, RateFactor(params, std::fabs(Deg2Rad(NormalizeDeg(deg))), s.radius));
     }
   }
   // the launch table: a still player facing +x, the ball at rest on spot e, kicked to spot f,
   // then the final kick along the shot direction
   const double vmax = params.ball_speed_max;
+  // the ball's velocity from spot e to spot f after decay, if one kick can do it
+  std::array<std::array<Vec2, kSpots>, kSpots> pair_vel;
+  std::array<std::array<bool, kSpots>, kSpots> pair_ok;
+  for (int e = 0; e < kSpots; ++e) {
+    const Vec2 pe = spots_[e].unit * spots_[e].radius;
+    for (int f = 0; f < kSpots; ++f) {
+      const Vec2 vel = spots_[f].unit * spots_[f].radius - pe;
+      const double len = vel.r();
+      pair_ok[e][f] = len <= spots_[e].accel && len <= vmax;
+      // with the slack a moving ball and a drifting player may give (generous: a filter only)
+      reaches_[e][f] = len <= spots_[e].accel + 1.0;
+      pair_vel[e][f] = vel * params.ball_decay;
+    }
+  }
   for (int q = 0; q < kLaunchDirs; ++q) {
     const Vec2 u = Vec2::FromPolarDeg(1.0, q * 5.0 - 180.0);
     std::array<double, kSpots> value{};
     for (int e = 0; e < kSpots; ++e) {
-      const Vec2 pe = spots_[e].unit * spots_[e].radius;
       std::array<double, kSpots> fv{};
       for (int f = 0; f < kSpots; ++f) {
-        const Vec2 vel = spots_[f].unit * spots_[f].radius - pe;
-        const double len = vel.r();
-        if (len > spots_[e].accel || len > vmax) continue;
-        fv[f] = SpeedAlong(vmax, vel * params.ball_decay, spots_[f].accel, u);
+        if (!pair_ok[e][f]) continue;
+        fv[f] = SpeedAlong(vmax, pair_vel[e][f], spots_[f].accel, u);
         value[e] = std::max(value[e], fv[f]);
       }
-      for (int j = 0; j < kLaunchFinals; ++j) {
-        const int f = static_cast<int>(std::max_element(fv.begin(), fv.end()) - fv.begin());
-        launch_final_[q][e][j] = f;
-        fv[f] = -1.0;
-      }
+      std::array<int, kSpots> order;
+      for (int f = 0; f < kSpots; ++f) order[f] = f;
+      std::partial_sort(order.begin(), order.begin() + kLaunchFinals, order.end(),
+                        [&](int x, int y) { return fv[x] > fv[y] || (fv[x] == fv[y] && x < y); });
+      for (int j = 0; j < kLaunchFinals; ++j) launch_final_[q][e][j] = order[j];
     }
-    for (int j = 0; j < kSpots; ++j) {
-      int best = -1;
-      for (int e = 0; e < kSpots; ++e) {
-        if (value[e] >= 0.0 && (best < 0 || value[e] > value[best])) best = e;
-      }
-      launch_[q][j] = best;
-      value[best] = -1.0;
-    }
+    for (int e = 0; e < kSpots; ++e) launch_[q][e] = e;
+    std::sort(launch_[q].begin(), launch_[q].end(),
+              [&](int x, int y) { return value[x] > value[y] || (value[x] == value[y] && x < y); });
   }
 }
 

@@ -144,10 +144,9 @@ TEST(TrialsTest, CsvAndJsonlCarryEveryNamedColumn) {
   std::getline(in, header);
   for (const char* name :
        {"pairing", "trial_index", "seed", "start_x", "start_y", "outcome", "cause", "cycles",
-        "decision_cycle", "decision_distance", "shot_margin", "cycles_to_steal",
-        "model_shot_speed", "shot_speed", "kicks", "goalie_x", "goalie_y"}) {
-    EXPECT_NE(("," + header + ",").find(std::string(",") + name + ","), std::string::npos)
-        << name;
+        "decision_cycle", "decision_distance", "shot_margin", "cycles_to_steal", "model_shot_speed",
+        "shot_speed", "kicks", "goalie_x", "goalie_y"}) {
+    EXPECT_NE(("," + header + ",").find(std::string(",") + name + ","), std::string::npos) << name;
   }
   std::size_t lines = 0;
   for (std::string line; std::getline(in, line);) ++lines;

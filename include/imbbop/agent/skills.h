@@ -42,8 +42,8 @@ model::KickState KickStateOf(const Belief& b);
 // direction in 4 or fewer simulator cycles"): this cycle's kick of planner's plan of at most
 // max_kicks kicks from the believed state (plan, if given, receives it). Re-plan every cycle
 // with the kicks left; kNone when the ball is not kickable.
-BodyCommand HardShot(const model::KickPlanner& planner, const Belief& b, Vec2 target,
-                     int max_kicks, model::ShotPlan* plan = nullptr);
+BodyCommand HardShot(const model::KickPlanner& planner, const Belief& b, Vec2 target, int max_kicks,
+                     model::ShotPlan* plan = nullptr);
 
 // The next kick of the hard shot committed (a plan from HardShot) after kicks_done kicks: to its
 // next set-up spot, or the final kick; if noise put its next spot out of reach, a new plan with

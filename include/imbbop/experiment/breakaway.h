@@ -69,26 +69,26 @@ int MarginBin(double shot_margin);
 
 // One trial, as --trials writes it: everything needed to audit the model's decision.
 struct TrialRecord {
-  std::uint32_t cell = 0;        // the pairing (row-major: striker * goalies + goalie)
-  std::uint32_t shard = 0;       // the budget shard it ran in
-  std::uint32_t index = 0;       // the trial's index within its shard
-  std::uint64_t seed = 0;        // the world's seed at the trial's start (replays the trial)
-  int start_time = 0;            // cycle of the world clock at the start (its place in a log)
-  double start_x = 0.0;          // m, the ball's start
-  double start_y = 0.0;          // m
+  std::uint32_t cell = 0;         // the pairing (row-major: striker * goalies + goalie)
+  std::uint32_t shard = 0;        // the budget shard it ran in
+  std::uint32_t index = 0;        // the trial's index within its shard
+  std::uint64_t seed = 0;         // the world's seed at the trial's start (replays the trial)
+  int start_time = 0;             // cycle of the world clock at the start (its place in a log)
+  double start_x = 0.0;           // m, the ball's start
+  double start_y = 0.0;           // m
   Cause cause = Cause::kTimeout;  // how it ended
-  int cycles = 0;                // cycles from the start to the end
-  bool shot = false;             // the striker decided to shoot
-  int decision_cycle = -1;       // cycles from the start to the decision (-1: no shot)
-  double decision_distance = 0;  // m, ball to the goal centre at the decision
-  double shot_margin = 0;        // cycles, the model's shot-margin at the decision (inf: none)
-  double cycles_to_steal = 0;    // cycles, the goalie's cycles-to-steal at the decision
-  double model_shot_speed = 0;   // m/cycle, the speed the shot plan predicts
-  int model_kicks = 0;           // kicks the shot plan takes
-  double shot_speed = 0;         // m/cycle, the ball's speed as the final kick left it (0: none)
-  int kicks = 0;                 // kick commands from the decision to the ball leaving
-  double goalie_x = 0.0;         // m, where the goalie got the ball (caught; else 0)
-  double goalie_y = 0.0;         // m
+  int cycles = 0;                 // cycles from the start to the end
+  bool shot = false;              // the striker decided to shoot
+  int decision_cycle = -1;        // cycles from the start to the decision (-1: no shot)
+  double decision_distance = 0;   // m, ball to the goal centre at the decision
+  double shot_margin = 0;         // cycles, the model's shot-margin at the decision (inf: none)
+  double cycles_to_steal = 0;     // cycles, the goalie's cycles-to-steal at the decision
+  double model_shot_speed = 0;    // m/cycle, the speed the shot plan predicts
+  int model_kicks = 0;            // kicks the shot plan takes
+  double shot_speed = 0;          // m/cycle, the ball's speed as the final kick left it (0: none)
+  int kicks = 0;                  // kick commands from the decision to the ball leaving
+  double goalie_x = 0.0;          // m, where the goalie got the ball (caught; else 0)
+  double goalie_y = 0.0;          // m
 };
 
 // The totals of one striker-goalie pairing.
@@ -98,11 +98,11 @@ struct PairingResult {
   std::int64_t cycles = 0;  // cycles simulated
   int attempts = 0;         // trials that ended within the budget
   int goals = 0, caught = 0, missed = 0, timeouts = 0;
-  int shots = 0;                   // attempts in which the striker shot
-  double shot_distance_sum = 0.0;  // m, sum over shots of the ball's distance to the goal
-  std::array<int, kCauseCount> causes{};         // attempts by Cause
-  std::array<int, kMarginBins> margin_shots{};   // shots by the shot-margin at the decision
-  std::array<int, kMarginBins> margin_goals{};   // of those, goals
+  int shots = 0;                          // attempts in which the striker shot
+  double shot_distance_sum = 0.0;         // m, sum over shots of the ball's distance to the goal
+  std::array<int, kCauseCount> causes{};  // attempts by Cause
+  std::array<int, kMarginBins> margin_shots{};  // shots by the shot-margin at the decision
+  std::array<int, kMarginBins> margin_goals{};  // of those, goals
   std::uint64_t trial_hash = 0;  // a fingerprint of every trial (equal: identical trials)
   // Adds another run's counts (e.g. the next shard of the same pairing) to these; the
   // fingerprint depends on the order of the runs added.
@@ -159,9 +159,8 @@ PairingResult RunPairing(const Params& params, const agent::StrategySpec& strike
 
 // Plays one trial again from its record's seed and start_time: the same record results.
 TrialRecord ReplayTrial(const Params& params, const agent::StrategySpec& striker,
-                        const agent::StrategySpec& goalie, std::uint64_t trial_seed,
-                        int start_time, const TrialSetup& setup = {},
-                        CycleObserver* observer = nullptr);
+                        const agent::StrategySpec& goalie, std::uint64_t trial_seed, int start_time,
+                        const TrialSetup& setup = {}, CycleObserver* observer = nullptr);
 
 // A whole study: every striker against every goalie.
 struct StudyConfig {

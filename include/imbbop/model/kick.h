@@ -22,16 +22,16 @@ struct KickState {
 
 // A hard shot: set-up kicks that keep the ball kickable, then the final kick toward the target.
 struct ShotPlan {
-  bool valid = false;         // some plan of at most max_kicks kicks sends the ball at target
-  int kicks = 0;              // kick commands, one per cycle; the ball leaves with the last
-  double first_power = 0.0;   // the first kick's power (rcssserver's kick power)
-  double first_dir = 0.0;     // deg relative to the body, the first kick's direction
-  Vec2 first_accel;           // m/cycle^2, the acceleration the first kick gives the ball
-  Vec2 release;               // m, where the ball is when the final kick is applied
-  Vec2 velocity;              // m/cycle, its velocity as the final kick leaves it
-  double speed = 0.0;         // m/cycle, |velocity| (after ball_speed_max)
-  int arrival = -1;           // cycles from now until the ball reaches the target; -1: never
-  double target_dist = 0.0;   // m, release to target
+  bool valid = false;        // some plan of at most max_kicks kicks sends the ball at target
+  int kicks = 0;             // kick commands, one per cycle; the ball leaves with the last
+  double first_power = 0.0;  // the first kick's power (rcssserver's kick power)
+  double first_dir = 0.0;    // deg relative to the body, the first kick's direction
+  Vec2 first_accel;          // m/cycle^2, the acceleration the first kick gives the ball
+  Vec2 release;              // m, where the ball is when the final kick is applied
+  Vec2 velocity;             // m/cycle, its velocity as the final kick leaves it
+  double speed = 0.0;        // m/cycle, |velocity| (after ball_speed_max)
+  int arrival = -1;          // cycles from now until the ball reaches the target; -1: never
+  double target_dist = 0.0;  // m, release to target
   // the set-up kicks' spots: where each leaves the ball, relative to the player one cycle
   // later, in its body frame (m); kicks - 1 of them
   std::array<Vec2, 3> spots{};
@@ -52,9 +52,9 @@ void KickCommandFor(const Params& params, Vec2 rel, double body, Vec2 accel, dou
 // which two more kicks make the fastest shot. What an agent planning every cycle should use.
 class KickPlanner {
  public:
-  static constexpr int kMaxKicks = 4;     // the most kicks a plan may take
-  static constexpr int kSpots = 36;       // set-up spots: 3 radii x 12 directions
-  static constexpr int kLaunchDirs = 72;  // shot directions of the launch table (5 deg apart)
+  static constexpr int kMaxKicks = 4;      // the most kicks a plan may take
+  static constexpr int kSpots = 36;        // set-up spots: 3 radii x 12 directions
+  static constexpr int kLaunchDirs = 72;   // shot directions of the launch table (5 deg apart)
   static constexpr int kLaunchSpots = 4;   // reachable launch spots a plan tries
   static constexpr int kLaunchFinals = 3;  // spots tried for the kick after a launch spot
   // One set-up spot, in the player's body frame.
@@ -82,6 +82,8 @@ class KickPlanner {
   // per shot direction relative to the body (index (dir + 180) / 5): every spot, ranked by the
   // two-kick shot a still player makes from a ball at rest there, fastest first
   std::array<std::array<int, kSpots>, kLaunchDirs> launch_;
+  // whether a kick could move the ball from spot m to spot e (a loose filter of the search)
+  std::array<std::array<bool, kSpots>, kSpots> reaches_;
   // per shot direction and launch spot: the spots to kick the ball to next, best first
   std::array<std::array<std::array<int, kLaunchFinals>, kSpots>, kLaunchDirs> launch_final_;
 };
