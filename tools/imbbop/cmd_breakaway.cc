@@ -130,40 +130,22 @@ void PrintList() {
 
 // --- validation ------------------------------------------------------------------------------
 
-// a word as a POSIX shell reads it back
-std::string ShellWord(const std::string& s) {
-  const bool plain = !s.empty() && std::all_of(s.begin(), s.end(), [](char c) {
-    return std::isalnum(static_cast<unsigned char>(c)) != 0 ||
-           std::strchr("-_./=:,+@%", c) != nullptr;
-  });
-  if (plain) return s;
-  std::string out = "'";
-  for (char c : s) {
-    if (c == '\'') {
-      out += "'\\''";
-    } else {
-      out += c;
-    }
-  }
-  return out + "'";
-}
-
 // the command line that reproduces the study, every setting explicit
 std::string CanonicalCommand(const Plan& p, const SimOptions& sim) {
   const experiment::StudyConfig& c = p.config;
   std::string cmd = "imbbop breakaway --striker";
-  for (const agent::StrategySpec& s : c.strikers) cmd += " " + ShellWord(s.Label());
+  for (const agent::StrategySpec& s : c.strikers) cmd += " " + ShellQuote(s.Label());
   cmd += " --goalie";
-  for (const agent::StrategySpec& s : c.goalies) cmd += " " + ShellWord(s.Label());
-  cmd += " --profile " + ShellWord(sim.profiles.front()) + SimOptionsWords(sim);
+  for (const agent::StrategySpec& s : c.goalies) cmd += " " + ShellQuote(s.Label());
+  cmd += " --profile " + ShellQuote(sim.profiles.front()) + SimOptionsWords(sim);
   cmd += fmt::format(" --cycles {} --seed {} --threads {} --start-distance {} --trial-limit {}",
                      c.cycles_per_pairing, c.seed, c.threads, c.setup.start_distance,
                      c.setup.trial_cycle_limit);
-  if (!p.out.empty()) cmd += " --out " + ShellWord(p.out);
+  if (!p.out.empty()) cmd += " --out " + ShellQuote(p.out);
   if (!p.rcg.empty())
-    cmd += fmt::format(" --rcg {} --rcg-cycles {}", ShellWord(p.rcg), p.rcg_cycles);
+    cmd += fmt::format(" --rcg {} --rcg-cycles {}", ShellQuote(p.rcg), p.rcg_cycles);
   cmd += fmt::format(" --reset-cycles {}", c.setup.reset_cycles);
-  if (!p.trials.empty()) cmd += " --trials " + ShellWord(p.trials);
+  if (!p.trials.empty()) cmd += " --trials " + ShellQuote(p.trials);
   return cmd;
 }
 
