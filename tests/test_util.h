@@ -1,10 +1,12 @@
 // Helpers shared by the tests that work with files: a scratch directory per test process
-// (removed when the process's tests end), and reading files back.
+// (removed when the process's tests end), reading files back, and running the imbbop program.
 #pragma once
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -50,5 +52,37 @@ inline std::vector<std::string> Lines(const std::string& text) {
   for (std::string line; std::getline(in, line);) out.push_back(line);
   return out;
 }
+
+// A fresh path in the scratch directory (not created): stem plus a counter.
+inline std::filesystem::path Fresh(const std::string& stem) {
+  static int n = 0;
+  return Scratch() / (stem + std::to_string(++n));
+}
+
+// What a run of the program gave: exit status (-1: killed by a signal), stdout, stderr.
+struct CliResult {
+  int rc = -1;
+  std::string out;
+  std::string err;
+};
+
+#ifdef IMBBOP_BINARY
+// Runs `imbbop ARGS` (ARGS as a shell reads them, no standard input) and captures its output.
+inline CliResult RunImbbop(const std::string& args) {
+  const std::filesystem::path out = Fresh("stdout");
+  const std::filesystem::path err = Fresh("stderr");
+  const std::string cmd = std::string(IMBBOP_BINARY) + " " + args + " >" + out.string() + " 2>" +
+                          err.string() + " </dev/null";
+  const int status = std::system(cmd.c_str());
+  CliResult r;
+  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = ReadFile(out);
+  r.err = ReadFile(err);
+  std::error_code ec;
+  std::filesystem::remove(out, ec);
+  std::filesystem::remove(err, ec);
+  return r;
+}
+#endif
 
 }  // namespace imbbop::test

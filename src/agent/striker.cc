@@ -78,26 +78,11 @@ PlayerCommands Striker::Act(const Params& params, const Belief& b) {
   const model::ShotModel& shots = me.side == Side::kLeft ? left_ : right_;
   const int g = b.OpponentGoalie();
   // the shot-target: of the two, the one whose line from the ball is further from the goalie
-  int chosen = b.ball.pos.y > 0.0 ? 0 : 1;
-  if (g >= 0) {
-    double best = -1.0;
-    for (int i = 0; i < 2; ++i) {
-      const Vec2 t = shots.targets()[i];
-      const Vec2 path = t - b.ball.pos;
-      const double len = path.r();
-      const double s =
-          len > 0.0 ? std::clamp((b.players[g].pos - b.ball.pos).dot(path) / len, 0.0, len) : 0.0;
-      const double d = len > 0.0 ? b.players[g].pos.dist(b.ball.pos + path * (s / len)) : 0.0;
-      if (d > best) {
-        best = d;
-        chosen = i;
-      }
-    }
-  }
+  const int chosen =
+      g >= 0 ? shots.ChooseTarget(b.ball.pos, b.players[g].pos) : (b.ball.pos.y > 0.0 ? 0 : 1);
   c.shot_target = shots.targets()[chosen];
   // the shot the striker would make now: its own kick plan, rated by the ideal goalie model
-  c.plan = planner_.Plan(model::KickState{me.pos, me.vel, me.body, b.ball.pos, b.ball.vel},
-                         c.shot_target, options_.max_shot_kicks);
+  c.plan = planner_.Plan(KickStateOf(b), c.shot_target, options_.max_shot_kicks);
   if (g >= 0) {
     if (c.plan.valid) {
       model::ShotInput in;

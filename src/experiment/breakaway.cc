@@ -17,14 +17,6 @@ namespace {
 constexpr int kStriker = SlotOf(Side::kLeft, 9);
 constexpr int kGoalie = SlotOf(Side::kRight, 1);
 
-void Recover(const Params& params, Player& p) {
-  p.stamina = params.stamina_max;
-  p.effort = params.effort_init;
-  p.recovery = params.recover_init;
-  p.capacity = params.stamina_capacity;
-  p.catch_ban = 0;
-}
-
 }  // namespace
 
 void StartTrial(const Params& params, const TrialSetup& setup, World& w) {
@@ -41,10 +33,7 @@ void StartTrial(const Params& params, const TrialSetup& setup, World& w) {
   TrainerMoveBall(w, ball, still);
   TrainerMovePlayer(params, w, kStriker, striker, &striker_body, &still);
   TrainerMovePlayer(params, w, kGoalie, goalie, &goalie_body, &still);
-  if (setup.recover_stamina) {
-    Recover(params, w.players[kStriker]);
-    Recover(params, w.players[kGoalie]);
-  }
+  TrainerRecover(params, w);
 }
 
 namespace {
@@ -65,16 +54,16 @@ class TrialTracker {
                const agent::Agent& striker) {
     ++rec_.cycles;
     const auto shot = striker.shot();
-    if (released_) {
-      // anything that touches the ball after the shot makes a later catch a rebound's
-      if (ev.ball_hit_post) post_ = rebound_ = true;
-      for (const Player& p : w.players) rebound_ = rebound_ || (p.enabled && p.collided_ball);
-      if (shot && shot->time != shot_time_) rebound_ = true;  // the striker shot again
-    } else if (shot && shot->release_time >= 0) {
+    if (!released_ && shot && shot->release_time >= 0) {
       // the final kick was this cycle's: the speed it gave (before this cycle's decay)
       released_ = true;
       shot_time_ = shot->time;
       rec_.shot_speed = w.ball.vel.r() / params.ball_decay;
+    } else if (released_ && shot && shot->time != shot_time_) {
+      rebound_ = true;  // the striker shot again
+    }
+    if (released_) {
+      // anything that touches the ball after the shot makes a later catch a rebound's
       if (ev.ball_hit_post) post_ = rebound_ = true;
       for (const Player& p : w.players) rebound_ = rebound_ || (p.enabled && p.collided_ball);
     }

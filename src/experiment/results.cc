@@ -189,7 +189,6 @@ std::string StudyJson(const StudyConfig& config, const StudyResult& result, cons
   setup["angle_jitter"] = s.angle_jitter;
   setup["goalie_depth"] = s.goalie_depth;
   setup["trial_cycle_limit"] = s.trial_cycle_limit;
-  setup["recover_stamina"] = s.recover_stamina;
   setup["reset_cycles"] = s.reset_cycles;
   setup["shard_cycles"] = s.shard_cycles;
   j["setup"] = std::move(setup);

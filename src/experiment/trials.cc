@@ -56,6 +56,18 @@ json Row(const StudyConfig& c, const TrialRecord& t, int trial_index) {
   return r;
 }
 
+// calls row(values) for every trial, in order, with trial_index counting each pairing's trials
+template <typename F>
+void ForEachRow(const StudyConfig& config, const std::vector<TrialRecord>& trials, F row) {
+  std::uint32_t cell = ~0u;
+  int index = 0;
+  for (const TrialRecord& t : trials) {
+    index = t.cell == cell ? index + 1 : 0;
+    cell = t.cell;
+    row(Row(config, t, index));
+  }
+}
+
 std::string CsvValue(const json& v) {
   if (v.is_null()) return "";
   if (v.is_string()) {
@@ -94,35 +106,25 @@ std::string TrialsCsv(const StudyConfig& config, const std::vector<TrialRecord>&
   const auto& cols = TrialColumns();
   for (std::size_t i = 0; i < cols.size(); ++i) out += (i ? "," : "") + cols[i];
   out += '\n';
-  std::uint32_t cell = ~0u;
-  int index = 0;
-  for (const TrialRecord& t : trials) {
-    index = t.cell == cell ? index + 1 : 0;
-    cell = t.cell;
-    const json r = Row(config, t, index);
+  ForEachRow(config, trials, [&](const json& r) {
     for (std::size_t i = 0; i < r.size(); ++i) {
       if (i > 0) out += ',';
       out += CsvValue(r[i]);
     }
     out += '\n';
-  }
+  });
   return out;
 }
 
 std::string TrialsJsonl(const StudyConfig& config, const std::vector<TrialRecord>& trials) {
   std::string out;
   const auto& cols = TrialColumns();
-  std::uint32_t cell = ~0u;
-  int index = 0;
-  for (const TrialRecord& t : trials) {
-    index = t.cell == cell ? index + 1 : 0;
-    cell = t.cell;
-    const json r = Row(config, t, index);
+  ForEachRow(config, trials, [&](const json& r) {
     json o = json::object();
     for (std::size_t i = 0; i < cols.size(); ++i) o[cols[i]] = r[i];
     out += o.dump();
     out += '\n';
-  }
+  });
   return out;
 }
 

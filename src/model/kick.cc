@@ -218,7 +218,6 @@ class PlanSearch {
       Vec2 acc0, s2, v2, acc_e, rel_m;
       double a2 = 0.0;
       for (int m = 0; m < KickPlanner::kSpots; ++m) {
-        if (!kp_.reaches_[m][e]) continue;  // not even from rest by a still player
         const KickPlanner::Spot& sm = kp_.spots_[m];
         Vec2 s1, v1, acc, t2, w2, acc1;
         double a1 = 0.0, b2 = 0.0;
@@ -327,8 +326,6 @@ KickPlanner::KickPlanner(const Params& params) : params_(params) {
       const Vec2 vel = spots_[f].unit * spots_[f].radius - pe;
       const double len = vel.r();
       pair_ok[e][f] = len <= spots_[e].accel && len <= vmax;
-      // with the slack a moving ball and a drifting player may give (generous: a filter only)
-      reaches_[e][f] = len <= spots_[e].accel + 1.0;
       pair_vel[e][f] = vel * params.ball_decay;
     }
   }

@@ -10,6 +10,14 @@
 namespace imbbop::model {
 namespace {
 
+// distance (m) from p to the segment from a to b
+double PathDistance(Vec2 a, Vec2 b, Vec2 p) {
+  const Vec2 ab = b - a;
+  const double len = ab.r();
+  const Vec2 u = len > 0.0 ? ab / len : Vec2{1.0, 0.0};
+  return p.dist(a + u * std::clamp((p - a).dot(u), 0.0, len));
+}
+
 void Check(const ShotInput& in) {
   if (!std::isfinite(in.ball.x) || !std::isfinite(in.ball.y) || !std::isfinite(in.goalie.pos.x) ||
       !std::isfinite(in.goalie.pos.y)) {
@@ -98,7 +106,7 @@ ShotExplain ShotModel::ExplainAt(const ShotInput& in, Vec2 target) const {
   }
   // distance from the goalie (as seen) to the segment ball -> target
   const double s_seen = std::clamp((in.goalie.pos - in.ball).dot(u), 0.0, len);
-  e.path_distance = in.goalie.pos.dist(in.ball + u * s_seen);
+  e.path_distance = PathDistance(in.ball, target, in.goalie.pos);
   // the goal is scored in the step in which the ball passes len_goal
   const auto goal_cycle = Cycles(in.speed, std::nextafter(len_goal, 1e300));
   e.reaches_target = goal_cycle.has_value();
@@ -155,6 +163,10 @@ ShotEval ShotModel::Evaluate(const ShotInput& in) const {
   for (int i = 0; i < 2; ++i) ev.candidates[i] = ExplainAt(in, targets_[i]);
   ev.chosen = ev.candidates[1].path_distance > ev.candidates[0].path_distance ? 1 : 0;
   return ev;
+}
+
+int ShotModel::ChooseTarget(Vec2 ball, Vec2 goalie) const {
+  return PathDistance(ball, targets_[1], goalie) > PathDistance(ball, targets_[0], goalie) ? 1 : 0;
 }
 
 BetterShotExplain ShotModel::BetterFrom(const ShotEval& holder, Vec2 teammate_pos,

@@ -564,6 +564,16 @@ void TrainerMovePlayer(const Params& params, World& w, int slot, Vec2 pos, const
   detail::Collisions(params, w);
 }
 
+void TrainerRecover(const Params& params, World& w) {
+  for (Player& p : w.players) {
+    if (!p.enabled) continue;
+    p.stamina = params.stamina_max;
+    p.recovery = 1.0;
+    p.effort = params.effort_init;  // player type 0's effort max
+    p.capacity = params.stamina_capacity;
+  }
+}
+
 void TrainerChangeMode(const Params& params, World& w, PlayMode mode) {
   detail::ChangePlayMode(params, w, mode);
 }

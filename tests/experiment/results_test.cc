@@ -87,7 +87,6 @@ TEST(Results, JsonHasTheMetaSetupAndEveryParameter) {
   EXPECT_EQ(s["angle_jitter"].get<double>(), c.setup.angle_jitter);
   EXPECT_EQ(s["goalie_depth"].get<double>(), c.setup.goalie_depth);
   EXPECT_EQ(s["trial_cycle_limit"].get<int>(), c.setup.trial_cycle_limit);
-  EXPECT_EQ(s["recover_stamina"].get<bool>(), c.setup.recover_stamina);
   EXPECT_EQ(s["reset_cycles"].get<int>(), c.setup.reset_cycles);
   EXPECT_EQ(s["shard_cycles"].get<std::int64_t>(), c.setup.shard_cycles);
 

@@ -29,32 +29,12 @@ using imbbop::test::ReadFile;
 using imbbop::test::Scratch;
 using nlohmann::json;
 
-// a fresh path in the scratch directory (not created)
-fs::path Fresh(const std::string& stem) {
-  static int n = 0;
-  return Scratch() / (stem + std::to_string(++n));
-}
-
-struct Result {
-  int rc = -1;
-  std::string out;
-  std::string err;
-};
+using Result = test::CliResult;
+using test::Fresh;
 
 // runs `imbbop breakaway ARGS` (ARGS as a shell reads them) and captures its output
 Result Breakaway(const std::string& args) {
-  const fs::path out = Fresh("stdout");
-  const fs::path err = Fresh("stderr");
-  const std::string cmd = std::string(IMBBOP_BINARY) + " breakaway " + args + " >" + out.string() +
-                          " 2>" + err.string() + " </dev/null";
-  const int status = std::system(cmd.c_str());
-  Result r;
-  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = ReadFile(out);
-  r.err = ReadFile(err);
-  fs::remove(out);
-  fs::remove(err);
-  return r;
+  return test::RunImbbop("breakaway " + args);
 }
 
 // the file names in dir

@@ -26,30 +26,12 @@ using imbbop::test::ReadFile;
 using imbbop::test::Scratch;
 using nlohmann::json;
 
-struct Result {
-  int rc = -1;
-  std::string out;
-  std::string err;
-};
+using Result = test::CliResult;
+using test::Fresh;
 
-// a fresh path in the scratch directory (not created)
-fs::path Fresh(const std::string& stem) {
-  static int n = 0;
-  return Scratch() / (stem + std::to_string(++n));
-}
-
-// runs `imbbop ARGS` (ARGS as a shell reads them) and captures its output
+// runs `imbbop ARGS` and captures its output
 Result Imbbop(const std::string& args) {
-  const fs::path out = Fresh("stdout");
-  const fs::path err = Fresh("stderr");
-  const std::string cmd = std::string(IMBBOP_BINARY) + " " + args + " >" + out.string() + " 2>" +
-                          err.string() + " </dev/null";
-  const int status = std::system(cmd.c_str());
-  Result r;
-  r.rc = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = ReadFile(out);
-  r.err = ReadFile(err);
-  return r;
+  return test::RunImbbop(args);
 }
 
 // a file in the scratch directory holding text

@@ -370,5 +370,26 @@ TEST(StepTest, BallPassingOutsideThePostIsNoGoal) {
   EXPECT_EQ(w.play_mode, PlayMode::kGoalKickRight) << PlayModeName(w.play_mode);
 }
 
+TEST(TrainerTest, RecoverRestoresStaminaRecoveryEffortAndCapacity) {
+  Params p = Params::Rcss19();
+  World w = MakeWorld(p, 3);
+  w.play_mode = PlayMode::kPlayOn;
+  AddPlayer(p, w, Side::kLeft, 9, false, {0.0, 0.0}, 0.0);
+  const int s = SlotOf(Side::kLeft, 9);
+  Commands c{};
+  c[s].body = BodyCommand::Dash(100.0);
+  for (int k = 0; k < 400; ++k) Step(p, w, c);  // to exhaustion: effort and recovery fall
+  Player& pl = w.players[s];
+  ASSERT_LT(pl.stamina, p.stamina_max * 0.5);
+  ASSERT_LT(pl.effort, p.effort_init);
+  ASSERT_LT(pl.capacity, p.stamina_capacity);
+  pl.recovery = 0.7;
+  TrainerRecover(p, w);
+  EXPECT_EQ(pl.stamina, p.stamina_max);
+  EXPECT_EQ(pl.recovery, 1.0);
+  EXPECT_EQ(pl.effort, p.effort_init);
+  EXPECT_EQ(pl.capacity, p.stamina_capacity);
+}
+
 }  // namespace
 }  // namespace imbbop

@@ -24,7 +24,6 @@ struct TrialSetup {
   double angle_jitter = 15.0;          // deg, the start's bearing from the goal varies by +/- this
   double goalie_depth = 1.0;           // m, the goalie starts this far in front of the goal centre
   int trial_cycle_limit = 300;         // cycles after which a trial ends as a timeout
-  bool recover_stamina = true;         // the trainer restores stamina at every trial's start
   int reset_cycles = 0;                // cycles of pause (nothing moves) between two trials
   std::int64_t shard_cycles = 100000;  // a pairing's budget is simulated in shards this long
 };
@@ -144,7 +143,7 @@ class CycleObserver {
 };
 
 // The world at the start of a trial, by trainer commands only: the striker (left 9) and the
-// ball, the goalie (right 1), play on, stamina restored, the start drawn from the world's
+// ball, the goalie (right 1), play on, stamina recovered, the start drawn from the world's
 // generator.
 void StartTrial(const Params& params, const TrialSetup& setup, World& world);
 

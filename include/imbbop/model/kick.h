@@ -82,8 +82,6 @@ class KickPlanner {
   // per shot direction relative to the body (index (dir + 180) / 5): every spot, ranked by the
   // two-kick shot a still player makes from a ball at rest there, fastest first
   std::array<std::array<int, kSpots>, kLaunchDirs> launch_;
-  // whether a kick could move the ball from spot m to spot e (a loose filter of the search)
-  std::array<std::array<bool, kSpots>, kSpots> reaches_;
   // per shot direction and launch spot: the spots to kick the ball to next, best first
   std::array<std::array<std::array<int, kLaunchFinals>, kSpots>, kLaunchDirs> launch_final_;
 };

@@ -132,6 +132,9 @@ class ShotModel {
   double reach() const { return reach_; }
   // The shot-targets.
   const std::array<Vec2, 2>& targets() const { return targets_; }
+  // Which shot-target (index into targets()) a ball at ball shoots at: the one whose line from
+  // the ball lies further from the goalie at goalie (the first on a tie).
+  int ChooseTarget(Vec2 ball, Vec2 goalie) const;
 
  private:
   static constexpr int kTable = 256;                    // cycles of the ball-distance table

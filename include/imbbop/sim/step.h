@@ -71,6 +71,9 @@ void TrainerMoveBall(World& world, Vec2 pos, Vec2 vel = {});
 // once, as the server does. body in deg; nullptr keeps the current value.
 void TrainerMovePlayer(const Params& params, World& world, int slot, Vec2 pos,
                        const double* body = nullptr, const Vec2* vel = nullptr);
+// (recover): every player's stamina, recovery, effort and stamina capacity as at the start of
+// a half (rcssserver's Player::recoverAll: stamina_max, recovery 1, the type's effort max).
+void TrainerRecover(const Params& params, World& world);
 // (change_mode MODE).
 void TrainerChangeMode(const Params& params, World& world, PlayMode mode);
 
