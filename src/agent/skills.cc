@@ -9,6 +9,9 @@
 namespace imbbop::agent {
 namespace {
 
+// deg: a mover facing within this of its target needs no turn (the interception model's)
+constexpr double kTurnTolerance = 10.0;
+
 model::MoverLimits Limits(const Params& p, double effort) {
   model::MoverLimits m;
   m.speed_max = p.player_speed_max;
@@ -16,7 +19,7 @@ model::MoverLimits Limits(const Params& p, double effort) {
   m.decay = p.player_decay;
   m.turn_max = p.maxmoment;
   m.inertia = p.inertia_moment;
-  m.turn_tolerance = 10.0;
+  m.turn_tolerance = kTurnTolerance;
   return m;
 }
 
@@ -59,6 +62,8 @@ BodyCommand GoTo(const Params& params, const PlayerBelief& me, Vec2 target, doub
 Interception PredictInterception(const Params& params, const PlayerBelief& me,
                                  const BallBelief& ball, double reach, int max_cycles) {
   const model::MoverLimits m = Limits(params, 1.0);
+  const Vec2 body_u = Vec2::FromPolarDeg(1.0, me.body);
+  static const double cos_tolerance = std::cos(Deg2Rad(kTurnTolerance));
   Interception best;
   Vec2 p = ball.pos;
   Vec2 v = ball.vel;
@@ -72,10 +77,13 @@ Interception PredictInterception(const Params& params, const PlayerBelief& me,
       v *= params.ball_decay;
       continue;
     }
-    const double dist = to.r() - reach;
+    const double r = to.r();
+    const double dist = r - reach;
     if (dist <= 0.0) return {true, k, p};  // already within reach
-    const double turn = NormalizeDeg(to.th_deg() - me.body);
-    const double v0 = std::max(0.0, me.vel.dot(to.with_length(1.0)));
+    // facing within the turn tolerance needs no turn (and no atan2 to find out)
+    const double turn =
+        to.dot(body_u) >= cos_tolerance * r ? 0.0 : NormalizeDeg(to.th_deg() - me.body);
+    const double v0 = std::max(0.0, me.vel.dot(to / r));
     const double need = model::MinSteps(model::Bound::kDynamics, m, dist, turn, v0, k + 1);
     if (need <= k) {
       best = {true, k, p};

@@ -18,6 +18,22 @@ model::ShotOptions Options(const model::KickPlan& ideal, Side attacking) {
 
 }  // namespace
 
+void ShotContext::Rate() const {
+  if (rated_) return;
+  rated_ = true;
+  const Striker& s = *striker_;
+  plan_ = s.planner_.Plan(KickStateOf(*belief_), shot_target, s.options_.max_shot_kicks);
+  margin_ = model::kNever;
+  if (goalie_ < 0 || !plan_.valid) return;
+  model::ShotInput in;
+  in.ball = plan_.release;
+  in.speed = plan_.speed;
+  in.kick_cycles = plan_.kicks;  // the goalie reacts to the first kick
+  in.goalie = belief_->players[goalie_].estimate();
+  in.goalie_body = belief_->players[goalie_].body;
+  margin_ = s.Shots(*belief_).ExplainAt(in, shot_target).shot_margin();
+}
+
 Striker::Striker(const Params& params, const StrikerOptions& options)
     : options_(options),
       planner_(params),
@@ -72,27 +88,18 @@ PlayerCommands Striker::Act(const Params& params, const Belief& b) {
   }
 
   ShotContext c;
+  c.striker_ = this;
+  c.belief_ = &b;
   c.goal_distance = b.ball.pos.dist(goal);
-  c.shot_margin = model::kNever;
   c.cycles_to_steal = model::kNever;
-  const model::ShotModel& shots = me.side == Side::kLeft ? left_ : right_;
   const int g = b.OpponentGoalie();
+  c.goalie_ = g;
   // the shot-target: of the two, the one whose line from the ball is further from the goalie
+  const model::ShotModel& shots = Shots(b);
   const int chosen =
       g >= 0 ? shots.ChooseTarget(b.ball.pos, b.players[g].pos) : (b.ball.pos.y > 0.0 ? 0 : 1);
   c.shot_target = shots.targets()[chosen];
-  // the shot the striker would make now: its own kick plan, rated by the ideal goalie model
-  c.plan = planner_.Plan(KickStateOf(b), c.shot_target, options_.max_shot_kicks);
   if (g >= 0) {
-    if (c.plan.valid) {
-      model::ShotInput in;
-      in.ball = c.plan.release;
-      in.speed = c.plan.speed;
-      in.kick_cycles = c.plan.kicks;  // the goalie reacts to the first kick
-      in.goalie = b.players[g].estimate();
-      in.goalie_body = b.players[g].body;
-      c.shot_margin = shots.ExplainAt(in, c.shot_target).shot_margin();
-    }
     c.cycles_to_steal =
         model::CyclesToSteal(params, b.ball.pos, me.pos, b.players[g].estimate()).cycles_to_steal;
   }
@@ -103,18 +110,18 @@ PlayerCommands Striker::Act(const Params& params, const Belief& b) {
   const Vec2 across{goal.x - sign * options_.across_x, across_y_};
   const bool at_end =
       b.ball.pos.dist(across) < options_.end_radius || sign * b.ball.pos.x > goal.x * sign - 3.0;
-  if (c.plan.valid && (ShouldShoot(c) || at_end)) {
+  if ((at_end || ShouldShoot(c)) && c.plan().valid) {
+    const model::ShotPlan& plan = c.plan();
     shot_ = ShotRecord{
-        b.time, c.goal_distance, c.shot_margin, c.cycles_to_steal, c.plan.speed, c.plan.kicks, 0,
-        -1};
+        b.time, c.goal_distance, c.shot_margin(), c.cycles_to_steal, plan.speed, plan.kicks, 0, -1};
     target_ = c.shot_target;
-    committed_ = c.plan;
+    committed_ = plan;
     kicks_done_ = 1;
-    shooting_ = c.plan.kicks > 1;
+    shooting_ = plan.kicks > 1;
     // the plan just rated is the one executed: its first kick now, its spots after
-    out.body = BodyCommand::Kick(c.plan.first_power, c.plan.first_dir);
+    out.body = BodyCommand::Kick(plan.first_power, plan.first_dir);
     ++shot_->kicks;
-    if (c.plan.kicks == 1) shot_->release_time = b.time;
+    if (plan.kicks == 1) shot_->release_time = b.time;
     return out;
   }
   out.body = Dribble(params, b, across, options_.dribble_speed);

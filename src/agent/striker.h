@@ -23,13 +23,38 @@ struct StrikerOptions {
   double dribble_speed = 1.2;  // m/cycle, the fastest dribble kick
 };
 
-// What a striker decides from, computed once per cycle while it has the ball.
-struct ShotContext {
+class Striker;
+
+// What a striker decides from, each cycle it has the ball. The shot it would make now (its own
+// kick plan, rated by the ideal goalie) is planned only when first asked for, so a strategy
+// that decides without the shot-margin pays for it only when it shoots.
+class ShotContext {
+ public:
   double goal_distance = 0.0;    // m, ball to the centre of the attacked goal
-  double shot_margin = 0.0;      // cycles (model::ShotEval, kNever without a goalie)
   double cycles_to_steal = 0.0;  // cycles, the goalie's (kNever without a goalie)
   Vec2 shot_target;              // m, the model's shot-target
-  model::ShotPlan plan;          // the shot the striker would make now, as the model rates it
+  // cycles, the shot-margin of the shot the striker would make now (kNever without a goalie or
+  // a plan).
+  double shot_margin() const {
+    Rate();
+    return margin_;
+  }
+  // The plan of that shot.
+  const model::ShotPlan& plan() const {
+    Rate();
+    return plan_;
+  }
+
+ private:
+  friend class Striker;
+  void Rate() const;
+
+  const Striker* striker_ = nullptr;
+  const Belief* belief_ = nullptr;
+  int goalie_ = -1;  // the goalie's slot, or -1
+  mutable bool rated_ = false;
+  mutable model::ShotPlan plan_;
+  mutable double margin_ = 0.0;
 };
 
 class Striker : public Agent {
@@ -44,6 +69,11 @@ class Striker : public Agent {
   virtual bool ShouldShoot(const ShotContext& c) const = 0;
 
  private:
+  friend class ShotContext;
+  // The ideal goalie model for the side the believer plays on.
+  const model::ShotModel& Shots(const Belief& b) const {
+    return b.me().side == Side::kLeft ? left_ : right_;
+  }
   // Sends this cycle's kick of the shot being made (committed_); false if the ball is lost.
   bool ContinueShot(const Belief& b, PlayerCommands& out);
 

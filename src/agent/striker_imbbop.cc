@@ -14,7 +14,8 @@ class ImbbopStriker : public Striker {
 
  protected:
   bool ShouldShoot(const ShotContext& c) const override {
-    return c.shot_margin < margin_ || c.cycles_to_steal < steal_;
+    // the stealing model first: when it says shoot, the shot-margin need not be computed
+    return c.cycles_to_steal < steal_ || c.shot_margin() < margin_;
   }
 
  private:

@@ -13,7 +13,7 @@ class MarginStriker : public Striker {
   std::string Spec() const override { return spec_.ToString(); }
 
  protected:
-  bool ShouldShoot(const ShotContext& c) const override { return c.shot_margin < margin_; }
+  bool ShouldShoot(const ShotContext& c) const override { return c.shot_margin() < margin_; }
 
  private:
   StrategySpec spec_;

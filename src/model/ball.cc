@@ -27,6 +27,35 @@ std::optional<int> BallCycles(const Params& params, double v, double dist) {
   return n;
 }
 
+BallTravel::BallTravel(double ball_decay) : decay_(ball_decay) {
+  double f = 0.0, d = 1.0;
+  for (int k = 0; k <= kTable; ++k) {
+    unit_[k] = f;
+    f += d;
+    d *= decay_;
+  }
+}
+
+double BallTravel::Distance(double v, int k) const {
+  if (k <= kTable) return v * unit_[k];
+  return v * (decay_ >= 1.0 ? k : (1.0 - std::pow(decay_, k)) / (1.0 - decay_));
+}
+
+std::optional<int> BallTravel::Cycles(double v, double dist) const {
+  if (dist <= 0.0) return 0;
+  if (!(v > 0.0)) return std::nullopt;
+  const double need = dist / v;  // in units of the table
+  if (decay_ < 1.0 && need >= 1.0 / (1.0 - decay_)) return std::nullopt;
+  if (need <= unit_[kTable]) {
+    // the table is increasing: binary search for the first k with unit_[k] >= need
+    const auto it = std::lower_bound(unit_.begin(), unit_.end(), need - 1e-12);
+    return static_cast<int>(it - unit_.begin());
+  }
+  Params p;
+  p.ball_decay = decay_;
+  return BallCycles(p, v, dist);
+}
+
 double MaxKickAccel(const Params& params, Vec2 player_pos, double body, Vec2 ball_pos) {
   const Vec2 rel = ball_pos - player_pos;
   const double area = params.kickable_area();

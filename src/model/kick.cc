@@ -10,7 +10,7 @@ namespace imbbop::model {
 namespace {
 
 constexpr int kMaxKicks = KickPlanner::kMaxKicks;
-constexpr int kRefineLevels = 3;  // halvings of the pattern search around a spot
+constexpr int kRefineLevels = KickPlanner::kRefineLevels;
 
 // the kick-rate factor 1 - 0.25 dir_diff / 180 - 0.25 dist / kickable_margin
 double RateFactor(const Params& p, double dir_diff_rad, double r) {
@@ -90,15 +90,28 @@ class PlanSearch {
   // false if impossible; else the ball's state there
   bool SetUp(Vec2 b, Vec2 v, double a, int k, Vec2 unit, double ang, double r, Vec2* spot,
              Vec2* v_next, double* a_next, Vec2* accel) const {
+    if (!Move(b, v, a, k, unit, r, spot, v_next, accel)) return false;
+    // |ang| within [0, pi] (a refined direction may step just past +-pi)
+    double dd = std::fabs(ang);
+    if (dd > kPi) dd = 2.0 * kPi - dd;
+    *a_next = AccelAt(p_, RateFactor(p_, dd, r));
+    return true;
+  }
+  // the same to grid spot sp, whose kick rate is tabulated
+  bool SetUp(Vec2 b, Vec2 v, double a, int k, const KickPlanner::Spot& sp, Vec2* spot, Vec2* v_next,
+             double* a_next, Vec2* accel) const {
+    if (!Move(b, v, a, k, sp.unit, sp.radius, spot, v_next, accel)) return false;
+    *a_next = sp.accel;
+    return true;
+  }
+  // the ball kicked at cycle k from b (moving at v, up to a) to spot (unit, r) of cycle k + 1
+  bool Move(Vec2 b, Vec2 v, double a, int k, Vec2 unit, double r, Vec2* spot, Vec2* v_next,
+            Vec2* accel) const {
     *spot = SpotAt(k + 1, unit, r);
     const Vec2 vel = *spot - b;
     *accel = vel - v;
     if (accel->r2() > a * a || vel.r2() > vmax2_) return false;
     *v_next = vel * p_.ball_decay;
-    // |ang| within [0, pi] (a refined direction may step just past +-pi)
-    double dd = std::fabs(ang);
-    if (dd > kPi) dd = 2.0 * kPi - dd;
-    *a_next = AccelAt(p_, RateFactor(p_, dd, r));
     return true;
   }
 
@@ -106,82 +119,106 @@ class PlanSearch {
   // each spot of the grid (or, from launch spot e of direction q, to the spots the launch table
   // ranks best), then refined by a pattern search around the best one
   Best TwoKicks(Vec2 b, Vec2 v, double a, int k, int q = -1, int e = -1, bool refine = true) const {
-    Best best;
+    Try best;
     int best_i = -1;
     const bool from_launch = q >= 0 && e >= 0;
     const int n = from_launch ? KickPlanner::kLaunchFinals : KickPlanner::kSpots;
     for (int j = 0; j < n; ++j) {
       const int i = from_launch ? kp_.launch_final_[q][e][j] : j;
       const KickPlanner::Spot& sp = kp_.spots_[i];
-      Best c;
-      if (TrySpot(b, v, a, k, sp.unit, sp.angle, sp.radius, &c) && c.speed > best.speed) {
+      Try c;
+      if (TrySpot(b, v, a, k, sp, &c) && c.speed > best.speed) {
         best = c;
         best_i = i;
       }
     }
-    if (best_i < 0 || !refine) return best;
-    Vec2 unit = kp_.spots_[best_i].unit;
-    double ang = kp_.spots_[best_i].angle;
-    double r = kp_.spots_[best_i].radius;
-    double dr = 0.16 * p_.kickable_margin;
-    double dth = Deg2Rad(15.0);
-    const double r_lo = p_.player_size + p_.ball_size + 0.04;
-    const double r_hi = p_.kickable_area() - 0.08;
-    for (int level = 0; level < kRefineLevels; ++level) {
-      const Vec2 rot{std::cos(dth), std::sin(dth)};
-      for (int guard = 0; guard < 2; ++guard) {
-        bool moved = false;
-        const Vec2 units[2] = {Rotate(unit, rot), Rotate(unit, {rot.x, -rot.y})};
-        const double angs[2] = {ang + dth, ang - dth};
-        for (int j = 0; j < 2; ++j) {
-          Best c;
-          if (TrySpot(b, v, a, k, units[j], angs[j], r, &c) && c.speed > best.speed) {
-            best = c;
-            unit = units[j];
-            ang = angs[j];
-            moved = true;
+    if (best_i >= 0 && refine) {
+      Vec2 unit = kp_.spots_[best_i].unit;
+      double ang = kp_.spots_[best_i].angle;
+      double r = kp_.spots_[best_i].radius;
+      double dr = 0.16 * p_.kickable_margin;
+      const double r_lo = p_.player_size + p_.ball_size + 0.04;
+      const double r_hi = p_.kickable_area() - 0.08;
+      for (int level = 0; level < kRefineLevels; ++level) {
+        const Vec2 rot = kp_.rotation_[level];
+        const double dth = kp_.rotation_angle_[level];
+        for (int guard = 0; guard < 2; ++guard) {
+          bool moved = false;
+          const Vec2 units[2] = {Rotate(unit, rot), Rotate(unit, {rot.x, -rot.y})};
+          const double angs[2] = {ang + dth, ang - dth};
+          for (int j = 0; j < 2; ++j) {
+            Try c;
+            if (TrySpot(b, v, a, k, units[j], angs[j], r, &c) && c.speed > best.speed) {
+              best = c;
+              unit = units[j];
+              ang = angs[j];
+              moved = true;
+            }
           }
-        }
-        for (const double r2 : {r - dr, r + dr}) {
-          if (r2 < r_lo || r2 > r_hi) continue;
-          Best c;
-          if (TrySpot(b, v, a, k, unit, ang, r2, &c) && c.speed > best.speed) {
-            best = c;
-            r = r2;
-            moved = true;
+          for (const double r2 : {r - dr, r + dr}) {
+            if (r2 < r_lo || r2 > r_hi) continue;
+            Try c;
+            if (TrySpot(b, v, a, k, unit, ang, r2, &c) && c.speed > best.speed) {
+              best = c;
+              r = r2;
+              moved = true;
+            }
           }
+          if (!moved) break;
         }
-        if (!moved) break;
+        dr *= 0.5;
       }
-      dr *= 0.5;
-      dth *= 0.5;
     }
-    best.first_spot = best_i;
-    return best;
+    Best out;
+    if (best_i < 0) return out;
+    out.speed = best.speed;
+    out.release = best.release;
+    out.velocity = best.velocity;
+    out.Prepend(best.accel, best.rel);
+    out.first_spot = best_i;
+    return out;
+  }
+
+  // the first set-up kick of a plan to grid spot i (the same for the three- and four-kick
+  // searches, so computed once per plan): b, v and a are the plan's start
+  struct FirstKick {
+    bool ok;
+    Vec2 spot, v1, accel;
+    double a1;
+  };
+  const FirstKick& First(Vec2 b, Vec2 v, double a, int i) const {
+    FirstKick& f = first_[i];
+    if (!first_done_[i]) {
+      const KickPlanner::Spot& sp = kp_.spots_[i];
+      first_done_[i] = true;
+      f.a1 = 0.0;
+      f.ok = SetUp(b, v, a, 0, sp, &f.spot, &f.v1, &f.a1, &f.accel);
+    }
+    return f;
   }
 
   // the launch table's index of the shot direction from b
   int Direction(Vec2 b) const {
     const double dir = NormalizeDeg((target_ - b).th_deg() - s_.body);
-    const int q =
-        static_cast<int>(std::floor((dir + 180.0) / 5.0 + 0.5)) % KickPlanner::kLaunchDirs;
-    return std::clamp(q, 0, KickPlanner::kLaunchDirs - 1);
+    int q = static_cast<int>(std::floor((dir + 180.0) / 5.0 + 0.5)) % KickPlanner::kLaunchDirs;
+    q = std::clamp(q, 0, KickPlanner::kLaunchDirs - 1);
+    if (!kp_.launch_built_[q]) kp_.BuildLaunch(q);
+    return q;
   }
 
   // the three-kick plan: a set-up kick to one of the best launch spots the ball can reach, then
   // the fastest two-kick plan from there
-  Best ThreeKicks(Vec2 b, Vec2 v, double a) const {
+  Best ThreeKicks(Vec2 b, Vec2 v, double a, int q) const {
     Best best;
     int tried = 0;
-    const int q = Direction(b);
     Vec2 best_spot, best_v1, best_accel;
     double best_a1 = 0.0;
     for (const int e : kp_.launch_[q]) {
       if (tried == KickPlanner::kLaunchSpots) break;
-      const KickPlanner::Spot& sp = kp_.spots_[e];
-      Vec2 spot, v1, accel;
-      double a1 = 0.0;
-      if (!SetUp(b, v, a, 0, sp.unit, sp.angle, sp.radius, &spot, &v1, &a1, &accel)) continue;
+      const FirstKick& fk = First(b, v, a, e);
+      if (!fk.ok) continue;
+      const Vec2 spot = fk.spot, v1 = fk.v1, accel = fk.accel;
+      const double a1 = fk.a1;
       ++tried;
       Best c = TwoKicks(spot, v1, a1, 1, q, e, /*refine=*/false);
       if (c.speed > best.speed) {
@@ -205,10 +242,9 @@ class PlanSearch {
 
   // the four-kick plan: a first set-up kick to the spot from which the ball reaches one of the
   // best launch spots slowest (nearly at rest, as the launch table assumes), then three kicks
-  Best FourKicks(Vec2 b, Vec2 v, double a) const {
+  Best FourKicks(Vec2 b, Vec2 v, double a, int q) const {
     Best best;
     int tried = 0;
-    const int q = Direction(b);
     Vec2 best_s2, best_v2, best_acc0, best_acc_e, best_rel_m;
     double best_a2 = 0.0;
     for (const int e : kp_.launch_[q]) {
@@ -217,21 +253,25 @@ class PlanSearch {
       double slowest = 1e300;
       Vec2 acc0, s2, v2, acc_e, rel_m;
       double a2 = 0.0;
+      const Vec2 t2 = SpotAt(2, se.unit, se.radius);
       for (int m = 0; m < KickPlanner::kSpots; ++m) {
         const KickPlanner::Spot& sm = kp_.spots_[m];
-        Vec2 s1, v1, acc, t2, w2, acc1;
-        double a1 = 0.0, b2 = 0.0;
-        if (!SetUp(b, v, a, 0, sm.unit, sm.angle, sm.radius, &s1, &v1, &a1, &acc)) continue;
-        if (!SetUp(s1, v1, a1, 1, se.unit, se.angle, se.radius, &t2, &w2, &b2, &acc1)) continue;
-        if (w2.r2() < slowest) {
-          slowest = w2.r2();
-          acc0 = acc;
-          acc_e = acc1;
-          rel_m = sm.unit * sm.radius;
-          s2 = t2;
-          v2 = w2;
-          a2 = b2;
-        }
+        // the ball's speed arriving at e from m does not depend on the start: test it first,
+        // and the kicks' feasibility only for a spot that would be the slowest yet
+        const Vec2 w2 = (t2 - SpotAt(1, sm.unit, sm.radius)) * p_.ball_decay;
+        if (!(w2.r2() < slowest)) continue;
+        const FirstKick& fk = First(b, v, a, m);
+        if (!fk.ok) continue;
+        Vec2 t2_, w2_, acc1;
+        double b2 = 0.0;
+        if (!SetUp(fk.spot, fk.v1, fk.a1, 1, se, &t2_, &w2_, &b2, &acc1)) continue;
+        slowest = w2_.r2();
+        acc0 = fk.accel;
+        acc_e = acc1;
+        rel_m = sm.unit * sm.radius;
+        s2 = t2_;
+        v2 = w2_;
+        a2 = b2;
       }
       if (slowest == 1e300) continue;
       ++tried;
@@ -261,30 +301,46 @@ class PlanSearch {
   // travel at ball_speed_max from the kickable edge around where the player will be
   int ArrivalBound(int n) const {
     const double d = std::max(0.0, player_[n - 1].dist(target_) - p_.kickable_area());
-    const auto c = BallCycles(p_, p_.ball_speed_max, d);
+    const auto c = kp_.travel_.Cycles(p_.ball_speed_max, d);
     return c ? (n - 1) + std::max(1, *c) : -1;
   }
 
   // cycles until a ball leaving release at speed reaches the target, counting n - 1 set-ups
   int Arrival(const Best& b, int n) const {
-    const auto c = BallCycles(p_, b.speed, b.release.dist(target_));
+    const auto c = kp_.travel_.Cycles(b.speed, b.release.dist(target_));
     return c ? (n - 1) + std::max(1, *c) : -1;
   }
 
  private:
   // a set-up kick at cycle k to spot (unit, ang, r), then the final kick
-  bool TrySpot(Vec2 b, Vec2 v, double a, int k, Vec2 unit, double ang, double r, Best* out) const {
+  // one two-kick candidate: a set-up kick to a spot, then the final kick
+  struct Try {
+    double speed = 0.0;
+    Vec2 accel, release, velocity, rel;
+  };
+
+  bool TrySpot(Vec2 b, Vec2 v, double a, int k, Vec2 unit, double ang, double r, Try* out) const {
     Vec2 spot, v1, accel;
     double a1 = 0.0;
     if (!SetUp(b, v, a, k, unit, ang, r, &spot, &v1, &a1, &accel)) return false;
+    return Finish(spot, v1, a1, accel, unit * r, out);
+  }
+  bool TrySpot(Vec2 b, Vec2 v, double a, int k, const KickPlanner::Spot& sp, Try* out) const {
+    Vec2 spot, v1, accel;
+    double a1 = 0.0;
+    if (!SetUp(b, v, a, k, sp, &spot, &v1, &a1, &accel)) return false;
+    return Finish(spot, v1, a1, accel, sp.unit * sp.radius, out);
+  }
+  // the final kick after a set-up kick (accel) left the ball at spot (rel to the player)
+  bool Finish(Vec2 spot, Vec2 v1, double a1, Vec2 accel, Vec2 rel, Try* out) const {
     Vec2 u;
     const double sp = Final(spot, v1, a1, &u);
     if (sp <= 0.0) return false;
     out->speed = sp;
+    out->accel = accel;
     out->release = spot;
     out->velocity = u * sp;
-    out->n_spots = 0;
-    out->Prepend(accel, unit * r);
+    out->rel = rel;
     return true;
   }
 
@@ -295,9 +351,11 @@ class PlanSearch {
   Vec2 body_u_;
   double vmax2_ = 0.0;
   std::array<Vec2, kMaxKicks> player_;
+  mutable std::array<bool, KickPlanner::kSpots> first_done_{};
+  mutable std::array<FirstKick, KickPlanner::kSpots> first_;  // valid where first_done_
 };
 
-KickPlanner::KickPlanner(const Params& params) : params_(params) {
+KickPlanner::KickPlanner(const Params& params) : params_(params), travel_(params.ball_decay) {
   // radii as shares of the ring between touching the body and the kickable edge; directions
   // 0, +-30, +-60, ..., 180 deg from the body (front first, so ties keep the ball in front)
   constexpr std::array<double, 3> kRadii = {0.12, 0.45, 0.78};
@@ -314,41 +372,48 @@ KickPlanner::KickPlanner(const Params& params) : params_(params) {
           AccelAt(params, RateFactor(params, std::fabs(Deg2Rad(NormalizeDeg(deg))), s.radius));
     }
   }
-  // the launch table: a still player facing +x, the ball at rest on spot e, kicked to spot f,
-  // then the final kick along the shot direction
-  const double vmax = params.ball_speed_max;
-  // the ball's velocity from spot e to spot f after decay, if one kick can do it
-  std::array<std::array<Vec2, kSpots>, kSpots> pair_vel;
-  std::array<std::array<bool, kSpots>, kSpots> pair_ok;
+  double step = 15.0;
+  for (int level = 0; level < kRefineLevels; ++level) {
+    rotation_[level] = Vec2::FromPolarDeg(1.0, step);
+    rotation_angle_[level] = Deg2Rad(step);
+    step *= 0.5;
+  }
+  // the launch table is built per shot direction when first needed (BuildLaunch); what every
+  // direction shares: the ball's velocity from spot e to spot f after decay, and whether one
+  // kick of a still player can do it from rest
   for (int e = 0; e < kSpots; ++e) {
     const Vec2 pe = spots_[e].unit * spots_[e].radius;
     for (int f = 0; f < kSpots; ++f) {
       const Vec2 vel = spots_[f].unit * spots_[f].radius - pe;
       const double len = vel.r();
-      pair_ok[e][f] = len <= spots_[e].accel && len <= vmax;
-      pair_vel[e][f] = vel * params.ball_decay;
+      pair_ok_[e][f] = len <= spots_[e].accel && len <= params.ball_speed_max;
+      pair_vel_[e][f] = vel * params.ball_decay;
     }
   }
-  for (int q = 0; q < kLaunchDirs; ++q) {
-    const Vec2 u = Vec2::FromPolarDeg(1.0, q * 5.0 - 180.0);
-    std::array<double, kSpots> value{};
-    for (int e = 0; e < kSpots; ++e) {
-      std::array<double, kSpots> fv{};
-      for (int f = 0; f < kSpots; ++f) {
-        if (!pair_ok[e][f]) continue;
-        fv[f] = SpeedAlong(vmax, pair_vel[e][f], spots_[f].accel, u);
-        value[e] = std::max(value[e], fv[f]);
-      }
-      std::array<int, kSpots> order;
-      for (int f = 0; f < kSpots; ++f) order[f] = f;
-      std::partial_sort(order.begin(), order.begin() + kLaunchFinals, order.end(),
-                        [&](int x, int y) { return fv[x] > fv[y] || (fv[x] == fv[y] && x < y); });
-      for (int j = 0; j < kLaunchFinals; ++j) launch_final_[q][e][j] = order[j];
+}
+
+void KickPlanner::BuildLaunch(int q) const {
+  // a still player facing +x, the ball at rest on spot e, kicked to spot f, then the final kick
+  // along the shot direction q
+  const Vec2 u = Vec2::FromPolarDeg(1.0, q * 5.0 - 180.0);
+  std::array<double, kSpots> value{};
+  for (int e = 0; e < kSpots; ++e) {
+    std::array<double, kSpots> fv{};
+    for (int f = 0; f < kSpots; ++f) {
+      if (!pair_ok_[e][f]) continue;
+      fv[f] = SpeedAlong(params_.ball_speed_max, pair_vel_[e][f], spots_[f].accel, u);
+      value[e] = std::max(value[e], fv[f]);
     }
-    for (int e = 0; e < kSpots; ++e) launch_[q][e] = e;
-    std::sort(launch_[q].begin(), launch_[q].end(),
-              [&](int x, int y) { return value[x] > value[y] || (value[x] == value[y] && x < y); });
+    std::array<int, kSpots> order;
+    for (int f = 0; f < kSpots; ++f) order[f] = f;
+    std::partial_sort(order.begin(), order.begin() + kLaunchFinals, order.end(),
+                      [&](int x, int y) { return fv[x] > fv[y] || (fv[x] == fv[y] && x < y); });
+    for (int j = 0; j < kLaunchFinals; ++j) launch_final_[q][e][j] = order[j];
   }
+  for (int e = 0; e < kSpots; ++e) launch_[q][e] = e;
+  std::sort(launch_[q].begin(), launch_[q].end(),
+            [&](int x, int y) { return value[x] > value[y] || (value[x] == value[y] && x < y); });
+  launch_built_[q] = true;
 }
 
 ShotPlan KickPlanner::Plan(const KickState& s, Vec2 target, int max_kicks) const {
@@ -375,6 +440,7 @@ ShotPlan KickPlanner::Plan(const KickState& s, Vec2 target, int max_kicks) const
     }
   }
   // more kicks, while they can still arrive sooner (or nothing arrives yet)
+  int q = -1;  // the shot's direction in the launch table, once needed
   for (int n = 2; n <= max_kicks; ++n) {
     if (best_arrival >= 0) {
       const int bound = search.ArrivalBound(n);
@@ -384,9 +450,11 @@ ShotPlan KickPlanner::Plan(const KickState& s, Vec2 target, int max_kicks) const
     if (n == 2) {
       c = search.TwoKicks(s.ball_pos, s.ball_vel, a0, 0);
     } else if (n == 3) {
-      c = search.ThreeKicks(s.ball_pos, s.ball_vel, a0);
+      if (q < 0) q = search.Direction(s.ball_pos);
+      c = search.ThreeKicks(s.ball_pos, s.ball_vel, a0, q);
     } else {
-      c = search.FourKicks(s.ball_pos, s.ball_vel, a0);
+      if (q < 0) q = search.Direction(s.ball_pos);
+      c = search.FourKicks(s.ball_pos, s.ball_vel, a0, q);
     }
     if (c.speed <= 0.0) continue;
     const int arrival = search.Arrival(c, n);

@@ -39,15 +39,15 @@ std::array<Vec2, 2> ShotTargets(const Params& params, const ShotOptions& o) {
 }
 
 ShotModel::ShotModel(const Params& params, const ShotOptions& options)
-    : ball_decay_(params.ball_decay),
-      goal_line_(Params::kPitchLength * 0.5 + params.ball_size),
+    : goal_line_(Params::kPitchLength * 0.5 + params.ball_size),
       options_(options),
       reach_(options.goalie_reach >= 0.0
                  ? options.goalie_reach
                  : std::sqrt(params.catchable_area_l * params.catchable_area_l +
                              0.25 * params.catchable_area_w * params.catchable_area_w)),
       player_speed_max_(params.player_speed_max),
-      targets_(ShotTargets(params, options)) {
+      targets_(ShotTargets(params, options)),
+      travel_(params.ball_decay) {
   goalie_.speed_max = params.player_speed_max;
   goalie_.accel_max = params.dash_power_rate * params.max_dash_power * params.effort_init;
   goalie_.decay = params.player_decay;
@@ -55,32 +55,6 @@ ShotModel::ShotModel(const Params& params, const ShotOptions& options)
   goalie_.inertia = params.inertia_moment;
   goalie_.turn_tolerance = 10.0;
   if (options_.teammate_shot.speed <= 0.0) options_.teammate_shot = IdealShot(params);
-  double f = 0.0, d = 1.0;
-  for (int k = 0; k <= kTable; ++k) {
-    unit_dist_[k] = f;
-    f += d;
-    d *= ball_decay_;
-  }
-}
-
-double ShotModel::BallDist(double v, int k) const {
-  if (k <= kTable) return v * unit_dist_[k];
-  return v * (ball_decay_ >= 1.0 ? k : (1.0 - std::pow(ball_decay_, k)) / (1.0 - ball_decay_));
-}
-
-std::optional<int> ShotModel::Cycles(double v, double dist) const {
-  if (dist <= 0.0) return 0;
-  if (!(v > 0.0)) return std::nullopt;
-  const double need = dist / v;  // in units of the table
-  if (ball_decay_ < 1.0 && need >= 1.0 / (1.0 - ball_decay_)) return std::nullopt;
-  if (need <= unit_dist_[kTable]) {
-    // the table is increasing: binary search for the first k with unit_dist_[k] >= need
-    const auto it = std::lower_bound(unit_dist_.begin(), unit_dist_.end(), need - 1e-12);
-    return static_cast<int>(it - unit_dist_.begin());
-  }
-  Params p;
-  p.ball_decay = ball_decay_;
-  return BallCycles(p, v, dist);
 }
 
 double ShotModel::GoalieCycles(const ShotInput& in, Vec2 g, Vec2 p) const {
@@ -108,17 +82,17 @@ ShotExplain ShotModel::ExplainAt(const ShotInput& in, Vec2 target) const {
   const double s_seen = std::clamp((in.goalie.pos - in.ball).dot(u), 0.0, len);
   e.path_distance = PathDistance(in.ball, target, in.goalie.pos);
   // the goal is scored in the step in which the ball passes len_goal
-  const auto goal_cycle = Cycles(in.speed, std::nextafter(len_goal, 1e300));
+  const auto goal_cycle = travel_.Cycles(in.speed, std::nextafter(len_goal, 1e300));
   e.reaches_target = goal_cycle.has_value();
   // the last cycle at which the ball can still be stopped
-  const int last = goal_cycle ? std::max(0, *goal_cycle - 1) : kTable;
+  const int last = goal_cycle ? std::max(0, *goal_cycle - 1) : BallTravel::kTable;
 
   if (options_.rule == BlockingRule::kClosestPoint) {
-    const auto n = Cycles(in.speed, s_seen);
+    const auto n = travel_.Cycles(in.speed, s_seen);
     if (n && goal_cycle && *n > last) {
       // the nearest point is past the line by the time the ball is there: the last point
       // still in play stands in for it
-      e.blocking_point = in.ball + u * std::min(BallDist(in.speed, last), len_goal);
+      e.blocking_point = in.ball + u * std::min(travel_.Distance(in.speed, last), len_goal);
       e.ball_to_goalie_cycles = delay + last;
     } else {
       e.blocking_point = in.ball + u * s_seen;
@@ -132,7 +106,7 @@ ShotExplain ShotModel::ExplainAt(const ShotInput& in, Vec2 target) const {
   // kFirstReachable: walk the ball along its path, cycle by cycle, until the last stoppable one
   const double unc = in.goalie.Uncertainty(player_speed_max_);
   for (int k = 0; k <= last; ++k) {
-    const double s = std::min(BallDist(in.speed, k), len_goal);
+    const double s = std::min(travel_.Distance(in.speed, k), len_goal);
     const Vec2 p = in.ball + u * s;
     // cheap rejection before the exact bound: farther than k cycles at full speed can cover
     const double budget = reach_ + unc + (delay + k) * player_speed_max_;

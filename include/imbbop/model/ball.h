@@ -1,6 +1,7 @@
 // Ideal models of the ball and of kicking it, in simulator cycles, from Params.
 #pragma once
 
+#include <array>
 #include <optional>
 
 #include "imbbop/geom/vec2.h"
@@ -15,6 +16,23 @@ double BallDistance(const Params& params, double v, int n);
 // Cycles for a ball moving at v (m/cycle) to cover dist (m); nullopt if it stops short
 // (dist >= v / (1 - decay)). dist <= 0 gives 0.
 std::optional<int> BallCycles(const Params& params, double v, double dist);
+
+// BallDistance and BallCycles with the decay's powers tabulated once (no pow or log within the
+// table's cycles): what a model asking for ball travel many times per cycle should use.
+class BallTravel {
+ public:
+  static constexpr int kTable = 256;  // cycles of the table
+  // Tabulates (1 - decay^k) / (1 - decay) for k = 0..kTable.
+  explicit BallTravel(double ball_decay);
+  // As BallDistance (m covered in k cycles by a ball leaving at v m/cycle).
+  double Distance(double v, int k) const;
+  // As BallCycles (cycles to cover dist m at v m/cycle; nullopt if it stops short).
+  std::optional<int> Cycles(double v, double dist) const;
+
+ private:
+  double decay_;
+  std::array<double, kTable + 1> unit_;  // (1 - decay^k) / (1 - decay)
+};
 
 // Largest acceleration (m/cycle^2) one kick can give a ball at ball_pos by a player at
 // player_pos facing body (deg), with maxpower, after ball_accel_max; 0 if not kickable.

@@ -7,6 +7,7 @@
 #include <array>
 
 #include "imbbop/geom/vec2.h"
+#include "imbbop/model/ball.h"
 #include "imbbop/sim/params.h"
 
 namespace imbbop::model {
@@ -57,6 +58,7 @@ class KickPlanner {
   static constexpr int kLaunchDirs = 72;   // shot directions of the launch table (5 deg apart)
   static constexpr int kLaunchSpots = 4;   // reachable launch spots a plan tries
   static constexpr int kLaunchFinals = 3;  // spots tried for the kick after a launch spot
+  static constexpr int kRefineLevels = 3;  // halvings of the pattern search around a spot
   // One set-up spot, in the player's body frame.
   struct Spot {
     Vec2 unit;           // direction from the player (unit vector)
@@ -64,7 +66,8 @@ class KickPlanner {
     double radius = 0;   // m from the player
     double accel = 0;    // m/cycle^2, the largest acceleration a kick can give a ball there
   };
-  // Precomputes the spots and the launch table for params (a copy of params is kept).
+  // Precomputes the spots for params (a copy of params is kept); the launch table is filled in
+  // per shot direction as plans need it, so one planner must not be used by two threads at once.
   explicit KickPlanner(const Params& params);
   // As PlanShot.
   ShotPlan Plan(const KickState& state, Vec2 target, int max_kicks = 3) const;
@@ -78,12 +81,22 @@ class KickPlanner {
  private:
   friend class PlanSearch;
   Params params_;
+  BallTravel travel_;
   std::array<Spot, kSpots> spots_;
-  // per shot direction relative to the body (index (dir + 180) / 5): every spot, ranked by the
-  // two-kick shot a still player makes from a ball at rest there, fastest first
-  std::array<std::array<int, kSpots>, kLaunchDirs> launch_;
+  // fills in the launch table of shot direction q
+  void BuildLaunch(int q) const;
+  // the ball's velocity (after decay) from spot e to spot f, and whether one kick from rest can
+  std::array<std::array<Vec2, kSpots>, kSpots> pair_vel_;
+  std::array<std::array<bool, kSpots>, kSpots> pair_ok_;
+  // per shot direction relative to the body (index (dir + 180) / 5), once built: every spot,
+  // ranked by the two-kick shot a still player makes from a ball at rest there, fastest first
+  mutable std::array<bool, kLaunchDirs> launch_built_{};
+  mutable std::array<std::array<int, kSpots>, kLaunchDirs> launch_;
+  // the pattern search's direction steps: 15, 7.5, 3.75 deg as unit vectors and in rad
+  std::array<Vec2, kRefineLevels> rotation_;
+  std::array<double, kRefineLevels> rotation_angle_;
   // per shot direction and launch spot: the spots to kick the ball to next, best first
-  std::array<std::array<std::array<int, kLaunchFinals>, kSpots>, kLaunchDirs> launch_final_;
+  mutable std::array<std::array<std::array<int, kLaunchFinals>, kSpots>, kLaunchDirs> launch_final_;
 };
 
 // The hard shot at target from state in at most max_kicks kicks (1 to 4). For each number of

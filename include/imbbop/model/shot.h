@@ -137,21 +137,17 @@ class ShotModel {
   int ChooseTarget(Vec2 ball, Vec2 goalie) const;
 
  private:
-  static constexpr int kTable = 256;                    // cycles of the ball-distance table
-  double BallDist(double v, int k) const;               // m covered in k cycles at v
-  std::optional<int> Cycles(double v, double d) const;  // BallCycles from the table
   double GoalieCycles(const ShotInput& in, Vec2 g, Vec2 p) const;
   BetterShotExplain BetterFrom(const ShotEval& holder, Vec2 teammate_pos,
                                const ShotInput& holder_in, double threshold) const;
 
-  double ball_decay_;
   double goal_line_;  // |x| the ball must pass to score: 52.5 + ball_size
   ShotOptions options_;
   double reach_;
   double player_speed_max_;
   MoverLimits goalie_;
   std::array<Vec2, 2> targets_;
-  std::array<double, kTable + 1> unit_dist_;  // (1 - decay^k) / (1 - decay)
+  BallTravel travel_;
 };
 
 }  // namespace imbbop::model
