@@ -18,11 +18,29 @@ model::ShotOptions Options(const model::KickPlan& ideal, Side attacking) {
 
 }  // namespace
 
+StrikerOptions StrikerOptionsOf(const StrategySpec& spec) {
+  StrikerOptions o;
+  if (const auto it = spec.params.find("noise_z"); it != spec.params.end()) o.noise_z = it->second;
+  return o;
+}
+
 void ShotContext::Rate() const {
   if (rated_) return;
   rated_ = true;
   const Striker& s = *striker_;
-  plan_ = s.planner_.Plan(KickStateOf(*belief_), shot_target, s.options_.max_shot_kicks);
+  target_ = nominal_target_;
+  if (s.options_.noise_z > 0.0) {
+    // aim further inside, so that a shot at the ideal speed from here stays off the post by
+    // noise_z sd of its sideways noise
+    const double sd = model::LateralNoiseSd(*params_, s.left_.teammate_shot().speed,
+                                            belief_->ball.pos.dist(target_));
+    const double half = params_->goal_width * 0.5;
+    const double inset =
+        std::min(half, Params::kGoalPostRadius + params_->ball_size + s.options_.noise_z * sd);
+    const double y = std::copysign(half - inset, target_.y);
+    if (std::fabs(y) < std::fabs(target_.y)) target_.y = y;
+  }
+  plan_ = s.planner_.Plan(KickStateOf(*belief_), target_, s.options_.max_shot_kicks);
   margin_ = model::kNever;
   if (goalie_ < 0 || !plan_.valid) return;
   model::ShotInput in;
@@ -31,7 +49,7 @@ void ShotContext::Rate() const {
   in.kick_cycles = plan_.kicks;  // the goalie reacts to the first kick
   in.goalie = belief_->players[goalie_].estimate();
   in.goalie_body = belief_->players[goalie_].body;
-  margin_ = s.Shots(*belief_).ExplainAt(in, shot_target).shot_margin();
+  margin_ = s.Shots(*belief_).ExplainAt(in, target_).shot_margin();
 }
 
 Striker::Striker(const Params& params, const StrikerOptions& options)
@@ -89,6 +107,7 @@ PlayerCommands Striker::Act(const Params& params, const Belief& b) {
 
   ShotContext c;
   c.striker_ = this;
+  c.params_ = &params;
   c.belief_ = &b;
   c.goal_distance = b.ball.pos.dist(goal);
   c.cycles_to_steal = model::kNever;
@@ -98,7 +117,7 @@ PlayerCommands Striker::Act(const Params& params, const Belief& b) {
   const model::ShotModel& shots = Shots(b);
   const int chosen =
       g >= 0 ? shots.ChooseTarget(b.ball.pos, b.players[g].pos) : (b.ball.pos.y > 0.0 ? 0 : 1);
-  c.shot_target = shots.targets()[chosen];
+  c.nominal_target_ = shots.targets()[chosen];
   if (g >= 0) {
     c.cycles_to_steal =
         model::CyclesToSteal(params, b.ball.pos, me.pos, b.players[g].estimate()).cycles_to_steal;
@@ -114,7 +133,7 @@ PlayerCommands Striker::Act(const Params& params, const Belief& b) {
     const model::ShotPlan& plan = c.plan();
     shot_ = ShotRecord{
         b.time, c.goal_distance, c.shot_margin(), c.cycles_to_steal, plan.speed, plan.kicks, 0, -1};
-    target_ = c.shot_target;
+    target_ = c.shot_target();
     committed_ = plan;
     kicks_done_ = 1;
     shooting_ = plan.kicks > 1;

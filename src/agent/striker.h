@@ -21,7 +21,13 @@ struct StrikerOptions {
   double across_y = 4.0;       // m ... this far across the goal's axis, away from the start
   double end_radius = 2.0;     // m: within this of the end point (or 3 m from the line) shoot
   double dribble_speed = 1.2;  // m/cycle, the fastest dribble kick
+  double noise_z = 1.96;       // sd: aim inside the post by this many sd of the ball's sideways
+                               // noise at the goal (model::LateralNoiseSd); 0: 0.7 m inside
+                               // (1.96: wide in 2.5% of shots were the noise normal)
 };
+
+// The options a striker strategy's spec sets (noise_z), the rest at their defaults.
+StrikerOptions StrikerOptionsOf(const StrategySpec& spec);
 
 class Striker;
 
@@ -32,7 +38,12 @@ class ShotContext {
  public:
   double goal_distance = 0.0;    // m, ball to the centre of the attacked goal
   double cycles_to_steal = 0.0;  // cycles, the goalie's (kNever without a goalie)
-  Vec2 shot_target;              // m, the model's shot-target
+  // m, the shot-target: the model's (0.7 m inside the post the paper's rule picks), or with
+  // noise_z that far inside again as the shot's noise needs
+  Vec2 shot_target() const {
+    Rate();
+    return target_;
+  }
   // cycles, the shot-margin of the shot the striker would make now (kNever without a goalie or
   // a plan).
   double shot_margin() const {
@@ -50,11 +61,14 @@ class ShotContext {
   void Rate() const;
 
   const Striker* striker_ = nullptr;
+  const Params* params_ = nullptr;
   const Belief* belief_ = nullptr;
+  Vec2 nominal_target_;  // the model's shot-target
   int goalie_ = -1;  // the goalie's slot, or -1
   mutable bool rated_ = false;
   mutable model::ShotPlan plan_;
   mutable double margin_ = 0.0;
+  mutable Vec2 target_;
 };
 
 class Striker : public Agent {

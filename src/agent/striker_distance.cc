@@ -9,7 +9,7 @@ namespace {
 class DistanceStriker : public Striker {
  public:
   DistanceStriker(const Params& p, const StrategySpec& s)
-      : Striker(p), spec_(s), d_(s.params.at("d")) {}
+      : Striker(p, StrikerOptionsOf(s)), spec_(s), d_(s.params.at("d")) {}
   std::string Spec() const override { return spec_.ToString(); }
 
  protected:

@@ -9,7 +9,7 @@ namespace {
 class MarginStriker : public Striker {
  public:
   MarginStriker(const Params& p, const StrategySpec& s)
-      : Striker(p), spec_(s), margin_(s.params.at("margin")) {}
+      : Striker(p, StrikerOptionsOf(s)), spec_(s), margin_(s.params.at("margin")) {}
   std::string Spec() const override { return spec_.ToString(); }
 
  protected:

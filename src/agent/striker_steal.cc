@@ -9,7 +9,7 @@ namespace {
 class StealStriker : public Striker {
  public:
   StealStriker(const Params& p, const StrategySpec& s)
-      : Striker(p), spec_(s), steal_(s.params.at("steal")) {}
+      : Striker(p, StrikerOptionsOf(s)), spec_(s), steal_(s.params.at("steal")) {}
   std::string Spec() const override { return spec_.ToString(); }
 
  protected:

@@ -557,4 +557,29 @@ double KickNoiseAngle(const Params& params, double speed, double ball_speed) {
   return Rad2Deg(std::asin(max_rand / speed));
 }
 
+double LateralNoiseSd(const Params& params, double speed, double distance) {
+  if (!(speed > 0.0) || !(distance > 0.0)) return 0.0;
+  const double d = params.ball_decay;
+  // the cycles to cover distance (or until the ball has all but stopped)
+  const auto reach = BallCycles(params, speed, distance);
+  const int n = reach ? std::max(1, *reach) : BallTravel::kTable;
+  // a velocity error in cycle k (1-based) moves the ball at the end by it times carry_k, the
+  // distance a unit velocity covers in the n - k + 1 cycles left: walked from k = n down
+  const bool polar = params.noise_model != NoiseModel::kPerComponent;
+  double var_move = 0.0, carry = 0.0;
+  double v = speed * std::pow(d, n - 1);  // the speed in cycle n
+  for (int k = n; k >= 1; --k) {
+    carry = 1.0 + d * carry;
+    const double bound = params.ball_rand * v;
+    // per component: uniform in +-bound (variance bound^2 / 3); polar: length uniform in
+    // [0, bound], direction uniform (sideways variance bound^2 / 6)
+    var_move += bound * bound / (polar ? 6.0 : 3.0) * carry * carry;
+    if (d > 0.0) v /= d;
+  }
+  // the kick's: length uniform in [0, M], direction uniform (sideways variance M^2 / 6), M
+  // at its largest 2 kick_rand; carried over all n cycles
+  const double m = 2.0 * params.kick_rand;
+  return std::sqrt(var_move + m * m / 6.0 * carry * carry);
+}
+
 }  // namespace imbbop::model

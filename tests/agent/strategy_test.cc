@@ -293,6 +293,20 @@ TEST(GoalieTest, RunoutLeavesOnlyOnceTheBallIsWithinItsDistance) {
   EXPECT_GT(left, 100);
 }
 
+TEST(StrategySpecTest, OptionalParametersAreWrittenOnlyWhenSet) {
+  // noise_z (the noise-aware aim) is optional: the paper's strings stay as they were
+  EXPECT_EQ(ParseStrategy("s1", "striker").ToString(), "imbbop(margin=1,steal=6)");
+  EXPECT_EQ(ParseStrategy("s1", "striker").params.at("noise_z"), 1.96);
+  EXPECT_EQ(ParseStrategy("imbbop(noise_z=0)", "striker").ToString(),
+            "imbbop(margin=1,steal=6,noise_z=0)");
+  EXPECT_EQ(ParseStrategy("distance(d=20,noise_z=1)", "striker").ToString(),
+            "distance(d=20,noise_z=1)");
+  // and a set value reads back as itself
+  const StrategySpec back =
+      ParseStrategy(ParseStrategy("steal(noise_z=0.5)", "striker").ToString(), "striker");
+  EXPECT_EQ(back.params.at("noise_z"), 0.5);
+}
+
 TEST(TrialTest, TrialsEndForTheirReasonsAndCountOnce) {
   struct Counter : experiment::CycleObserver {
     int ends = 0, goals = 0, caught = 0, other = 0;

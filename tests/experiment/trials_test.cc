@@ -167,5 +167,33 @@ TEST(TrialsTest, CsvAndJsonlCarryEveryNamedColumn) {
   }
 }
 
+TEST(TrialsTest, ShotsTheModelRatesUnstoppableScore) {
+  // shot-margin < 0 means the ideal goalie cannot stop the shot. With the noise-aware aim (the
+  // strikers' default) such shots score at least 90% against each goalie on both profiles;
+  // observed 98-100% (s1, s3 and s5, 100,000 cycles each; the margin and distance strikers
+  // take most such shots against the goalies that run out). Groups with fewer than 50 such shots
+  // (g2, which leaves few unstoppable shots) are not judged: at 50 shots, 90% against an
+  // observed 97-100% is more than 3 sd away
+  int judged = 0;
+  for (const Params& p : {Params::Era1999(), Params::Rcss19()}) {
+    for (const char* g : {"g1", "g2", "g3"}) {
+      int shots = 0, goals = 0;
+      for (const char* st : {"s1", "s3", "s5"}) {
+        std::vector<TrialRecord> trials;
+        RunPairing(p, S(st), G(g), 100000, 21, {}, nullptr, &trials);
+        for (const TrialRecord& t : trials) {
+          if (!t.shot || !(t.shot_margin < 0.0)) continue;
+          ++shots;
+          goals += t.cause == Cause::kGoal;
+        }
+      }
+      if (shots < 50) continue;
+      ++judged;
+      EXPECT_GE(goals, 0.9 * shots) << p.profile << " " << g << ": " << goals << "/" << shots;
+    }
+  }
+  EXPECT_GE(judged, 4);
+}
+
 }  // namespace
 }  // namespace imbbop::experiment

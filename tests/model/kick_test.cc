@@ -172,5 +172,70 @@ TEST(KickPlannerTest, KickNoiseAngle) {
   EXPECT_GT(KickNoiseAngle(p, 1.5, 1.0), KickNoiseAngle(p, 3.0, 0.0));
 }
 
+TEST(KickNoiseTest, LateralNoiseSdMatchesTheSimulatedSpread) {
+  // balls rolling along +x from a trainer's move, movement noise only (kick_rand 0): the
+  // sideways spread after 20 m is the model's, within 5% (4,000 balls per profile: the sd of an
+  // sd estimate is about 1.1%)
+  for (Params p : {Params::Era1999(), Params::Rcss19()}) {
+    p.kick_rand = 0.0;
+    const double speed = 2.5, dist = 20.0;
+    const int n = *BallCycles(p, speed, dist);
+    double sum2 = 0.0;
+    const int kBalls = 4000;
+    for (int i = 0; i < kBalls; ++i) {
+      World w = MakeWorld(p, 1000 + i);
+      w.play_mode = PlayMode::kPlayOn;
+      TrainerMoveBall(w, {0.0, 0.0}, {speed, 0.0});
+      for (int k = 0; k < n; ++k) Step(p, w);
+      sum2 += w.ball.pos.y * w.ball.pos.y;
+    }
+    const double simulated = std::sqrt(sum2 / kBalls);
+    const double model = LateralNoiseSd(p, speed, dist);
+    EXPECT_NEAR(simulated, model, 0.05 * model) << p.profile;
+  }
+  Params off = Params::Rcss19();
+  off.ball_rand = off.kick_rand = 0.0;
+  EXPECT_EQ(LateralNoiseSd(off, 2.5, 20.0), 0.0);
+  const Params r = Params::Rcss19();
+  EXPECT_GT(LateralNoiseSd(r, 2.5, 25.0), LateralNoiseSd(r, 2.5, 15.0));
+  // kick noise adds to movement noise
+  Params no_kick = r;
+  no_kick.kick_rand = 0.0;
+  EXPECT_GT(LateralNoiseSd(r, 2.5, 20.0), LateralNoiseSd(no_kick, 2.5, 20.0));
+}
+
+TEST(KickNoiseTest, TheKickNoiseTermIsAnUpperBoundOnTheServers) {
+  // full-power kicks along the body from random spots of the kickable area, ball noise off: the
+  // sideways miss 15 m on (the kicked velocity's sideways error carried at its speed) spreads no
+  // more than the model says (it takes the kick noise at its largest)
+  Params p = Params::Rcss19();
+  p.ball_rand = 0.0;
+  p.player_rand = 0.0;
+  Rng rng(4);
+  double err2 = 0.0, model2 = 0.0;
+  int balls = 0;
+  for (int i = 0; i < 3000; ++i) {
+    World w = MakeWorld(p, 50 + i);
+    w.play_mode = PlayMode::kPlayOn;
+    AddPlayer(p, w, Side::kLeft, 9, false, {0.0, 0.0}, 0.0);
+    const double r = p.player_size + p.ball_size + rng.Uniform(0.0, p.kickable_margin);
+    TrainerMoveBall(w, Vec2::FromPolarDeg(r, rng.Uniform(-180.0, 180.0)));
+    Commands c{};
+    c[kSlot].body = BodyCommand::Kick(100.0, 0.0);  // along +x: any y velocity is noise
+    Step(p, w, c);
+    const Vec2 v = w.ball.vel / p.ball_decay;
+    const auto n = BallCycles(p, v.r(), 15.0);
+    if (!n) continue;
+    const double err = v.y * BallDistance(p, 1.0, *n);
+    err2 += err * err;
+    const double m = LateralNoiseSd(p, v.r(), 15.0);
+    model2 += m * m;
+    ++balls;
+  }
+  ASSERT_GT(balls, 2000);
+  EXPECT_LT(std::sqrt(err2 / balls), std::sqrt(model2 / balls));
+  EXPECT_GT(std::sqrt(err2 / balls), 0.3 * std::sqrt(model2 / balls)) << "not a loose bound";
+}
+
 }  // namespace
 }  // namespace imbbop::model

@@ -65,8 +65,9 @@ struct StrategySpec {
 struct ParamSpec {
   std::string name;
   double default_value;
-  double min, max;  // allowed range, inclusive
-  std::string doc;  // unit and meaning
+  double min, max;        // allowed range, inclusive
+  std::string doc;        // unit and meaning
+  bool optional = false;  // written in a spec string only when it differs from its default
 };
 
 // A registered strategy.

@@ -113,4 +113,12 @@ ShotPlan PlanShot(const Params& params, const KickState& state, Vec2 target, int
 // the kick; 0 when kick_rand is 0.
 double KickNoiseAngle(const Params& params, double speed, double ball_speed);
 
+// The standard deviation (m) of how far sideways of its line a ball kicked at speed (m/cycle)
+// by a full-power kick ends up after travelling distance (m), from rcssserver's noise as
+// Params set it: the kick's (kick_rand, at its largest: the ball at the kickable edge behind the
+// kicker and moving at full speed) and the movement noise of every cycle (ball_rand, per
+// component in era1999, polar in rcss19), all independent. 0 with both off; a ball that stops
+// short is followed to where it stops.
+double LateralNoiseSd(const Params& params, double speed, double distance);
+
 }  // namespace imbbop::model
