@@ -49,7 +49,8 @@ def main():
                    color=colors[i % len(colors)], label=s, edgecolor="black", linewidth=0.4)
         ax.set_xticks(range(len(goalies)))
         ax.set_xticklabels(["goalie " + g for g in goalies])
-        ax.set_ylim(0, 100)
+        ax.set_ylim(0, 118)  # room above 100% for the legend
+        ax.set_yticks(range(0, 101, 20))
         ax.set_ylabel("breakaways ending in a goal (%)")
         ax.set_title("%s, %s cycles per pairing" % (study["profile"],
                                                     format(study["cycles_per_pairing"], ",")),

@@ -69,25 +69,37 @@ const std::vector<StrategyInfo>& Strategies() {
                  "goalie's cycles-to-steal < steal",
                  {{"margin", 1.0, -50.0, 50.0, "cycles, shot-margin threshold"},
                   {"steal", 6.0, 0.0, 50.0, "cycles, cycles-to-steal threshold"},
-                  {"noise_z", 1.96, 0.0, 5.0, "sd: aim inside the post by this many standard deviations of the ball's sideways noise at the goal (0: 0.7 m inside the post, the plain rule)", true}},
+                  {"noise_z", 1.96, 0.0, 5.0,
+                   "sd: aim inside the post by this many standard deviations of the ball's "
+                   "sideways noise at the goal (0: 0.7 m inside the post, the plain rule)",
+                   true}},
                  &detail::MakeImbbopStriker});
     v.push_back({"steal",
                  "striker",
                  "stealing model only (strategy 2): shoot when cycles-to-steal < steal",
                  {{"steal", 6.0, 0.0, 50.0, "cycles, cycles-to-steal threshold"},
-                  {"noise_z", 1.96, 0.0, 5.0, "sd: aim inside the post by this many standard deviations of the ball's sideways noise at the goal (0: 0.7 m inside the post, the plain rule)", true}},
+                  {"noise_z", 1.96, 0.0, 5.0,
+                   "sd: aim inside the post by this many standard deviations of the ball's "
+                   "sideways noise at the goal (0: 0.7 m inside the post, the plain rule)",
+                   true}},
                  &detail::MakeStealStriker});
     v.push_back({"margin",
                  "striker",
                  "shot-margin model only (strategy 3): shoot when shot-margin < margin",
                  {{"margin", 1.0, -50.0, 50.0, "cycles, shot-margin threshold"},
-                  {"noise_z", 1.96, 0.0, 5.0, "sd: aim inside the post by this many standard deviations of the ball's sideways noise at the goal (0: 0.7 m inside the post, the plain rule)", true}},
+                  {"noise_z", 1.96, 0.0, 5.0,
+                   "sd: aim inside the post by this many standard deviations of the ball's "
+                   "sideways noise at the goal (0: 0.7 m inside the post, the plain rule)",
+                   true}},
                  &detail::MakeMarginStriker});
     v.push_back({"distance",
                  "striker",
                  "no model (strategies 4, 5): shoot once the ball is within d of the goal",
                  {{"d", 17.0, 0.0, 120.0, "m, distance from the goal centre"},
-                  {"noise_z", 1.96, 0.0, 5.0, "sd: aim inside the post by this many standard deviations of the ball's sideways noise at the goal (0: 0.7 m inside the post, the plain rule)", true}},
+                  {"noise_z", 1.96, 0.0, 5.0,
+                   "sd: aim inside the post by this many standard deviations of the ball's "
+                   "sideways noise at the goal (0: 0.7 m inside the post, the plain rule)",
+                   true}},
                  &detail::MakeDistanceStriker});
     v.push_back({"wait",
                  "goalie",

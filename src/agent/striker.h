@@ -64,7 +64,7 @@ class ShotContext {
   const Params* params_ = nullptr;
   const Belief* belief_ = nullptr;
   Vec2 nominal_target_;  // the model's shot-target
-  int goalie_ = -1;  // the goalie's slot, or -1
+  int goalie_ = -1;      // the goalie's slot, or -1
   mutable bool rated_ = false;
   mutable model::ShotPlan plan_;
   mutable double margin_ = 0.0;

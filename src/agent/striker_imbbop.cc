@@ -9,7 +9,10 @@ namespace {
 class ImbbopStriker : public Striker {
  public:
   ImbbopStriker(const Params& p, const StrategySpec& s)
-      : Striker(p, StrikerOptionsOf(s)), spec_(s), margin_(s.params.at("margin")), steal_(s.params.at("steal")) {}
+      : Striker(p, StrikerOptionsOf(s)),
+        spec_(s),
+        margin_(s.params.at("margin")),
+        steal_(s.params.at("steal")) {}
   std::string Spec() const override { return spec_.ToString(); }
 
  protected:

@@ -547,16 +547,6 @@ ShotPlan PlanShot(const Params& params, const KickState& s, Vec2 target, int max
   return KickPlanner(params).Plan(s, target, max_kicks);
 }
 
-double KickNoiseAngle(const Params& params, double speed, double ball_speed) {
-  if (params.kick_rand <= 0.0 || !(speed > 0.0)) return 0.0;
-  // rcssserver's kick noise: a vector of length up to kick_rand * power / maxpower *
-  // (pos_rate + speed_rate), pos_rate up to 1 at the kickable edge behind the player
-  const double speed_rate = 0.5 + 0.5 * ball_speed / (params.ball_speed_max * params.ball_decay);
-  const double max_rand = params.kick_rand * (1.0 + speed_rate);
-  if (max_rand >= speed) return 90.0;
-  return Rad2Deg(std::asin(max_rand / speed));
-}
-
 double LateralNoiseSd(const Params& params, double speed, double distance) {
   if (!(speed > 0.0) || !(distance > 0.0)) return 0.0;
   const double d = params.ball_decay;

@@ -164,14 +164,6 @@ TEST(KickPlannerTest, NotKickableIsInvalid) {
   EXPECT_FALSE(PlanShot(p, s, {52.5, 0.0}).valid);
 }
 
-TEST(KickPlannerTest, KickNoiseAngle) {
-  EXPECT_EQ(KickNoiseAngle(Params::Era1999(), 2.5, 0.0), 0.0);  // kick_rand 0
-  const Params p = Params::Rcss19();
-  // kick_rand 0.1: up to 0.1 * (1 + 0.5) = 0.15 m/cycle sideways at 3 m/cycle: ~2.9 deg
-  EXPECT_NEAR(KickNoiseAngle(p, 3.0, 0.0), Rad2Deg(std::asin(0.15 / 3.0)), 1e-9);
-  EXPECT_GT(KickNoiseAngle(p, 1.5, 1.0), KickNoiseAngle(p, 3.0, 0.0));
-}
-
 TEST(KickNoiseTest, LateralNoiseSdMatchesTheSimulatedSpread) {
   // balls rolling along +x from a trainer's move, movement noise only (kick_rand 0): the
   // sideways spread after 20 m is the model's, within 5% (4,000 balls per profile: the sd of an

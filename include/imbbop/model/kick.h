@@ -108,11 +108,6 @@ class KickPlanner {
 // the ball is not kickable. Allocates nothing. Noise is left out: re-plan every cycle.
 ShotPlan PlanShot(const Params& params, const KickState& state, Vec2 target, int max_kicks = 3);
 
-// The worst-case angle (deg) by which rcssserver's kick noise (kick_rand) can turn a ball
-// kicked at full power to speed (m/cycle) from a ball moving at ball_speed (m/cycle) before
-// the kick; 0 when kick_rand is 0.
-double KickNoiseAngle(const Params& params, double speed, double ball_speed);
-
 // The standard deviation (m) of how far sideways of its line a ball kicked at speed (m/cycle)
 // by a full-power kick ends up after travelling distance (m), from rcssserver's noise as
 // Params set it: the kick's (kick_rand, at its largest: the ball at the kickable edge behind the
