@@ -75,8 +75,6 @@ class KickPlanner {
   // kicks - 2] of plan), then the final kick, from state; invalid if a spot cannot be reached
   // any more (noise), when the caller re-plans.
   ShotPlan Follow(const KickState& state, const ShotPlan& plan, int first, Vec2 target) const;
-  // The grid of set-up spots.
-  const std::array<Spot, kSpots>& spots() const { return spots_; }
 
  private:
   friend class PlanSearch;
