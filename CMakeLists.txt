@@ -21,6 +21,19 @@ include(GNUInstallDirs)
 find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
+# checks -fsanitize=undefined leaves out: float-to-int conversions out of range (GCC and clang)
+# and, with clang, the integer group (signed overflow, shifts, division by zero, implicit
+# truncations and sign changes in imbbop's code; cmake/sanitize-ignorelist.txt spares the
+# third-party headers). Unsigned wraparound is defined and used on purpose (random numbers,
+# hashes), so unsigned-integer-overflow and unsigned-shift-base are not checked.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  set(IMBBOP_SANITIZE_EXTRA -fsanitize=float-cast-overflow,integer
+      -fno-sanitize=unsigned-integer-overflow,unsigned-shift-base
+      -fsanitize-ignorelist=${PROJECT_SOURCE_DIR}/cmake/sanitize-ignorelist.txt)
+else()
+  set(IMBBOP_SANITIZE_EXTRA -fsanitize=float-cast-overflow)
+endif()
+
 # common compile settings for every imbbop target
 add_library(imbbop_options INTERFACE)
 target_compile_options(imbbop_options INTERFACE
@@ -31,9 +44,10 @@ target_compile_options(imbbop_options INTERFACE
   # determinism: no fused multiply-add, so every machine computes the same bits
   -ffp-contract=off
   $<$<BOOL:${IMBBOP_WERROR}>:-Werror>
-  $<$<BOOL:${IMBBOP_SANITIZE}>:-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all>)
+  $<$<BOOL:${IMBBOP_SANITIZE}>:-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all>
+  $<$<BOOL:${IMBBOP_SANITIZE}>:${IMBBOP_SANITIZE_EXTRA}>)
 target_link_options(imbbop_options INTERFACE
-  $<$<BOOL:${IMBBOP_SANITIZE}>:-fsanitize=address,undefined>)
+  $<$<BOOL:${IMBBOP_SANITIZE}>:-fsanitize=address,undefined ${IMBBOP_SANITIZE_EXTRA}>)
 
 # imbbop_add_layer(NAME SOURCES... DEPS ...): one library target per design.md layer
 function(imbbop_add_layer name)
@@ -67,10 +81,12 @@ imbbop_add_layer(agent
   DEPS imbbop::model)
 imbbop_add_layer(io
   SOURCES src/io/server_conf.cc src/io/protocol.cc src/io/trace.cc src/io/rcg.cc
+          src/io/input_file.cc
   DEPS imbbop::sim PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
 imbbop_add_layer(experiment
   SOURCES src/experiment/stats.cc src/experiment/breakaway.cc src/experiment/findings.cc
           src/experiment/results.cc src/experiment/report.cc src/experiment/trials.cc
+          src/experiment/result_set.cc
   DEPS imbbop::agent PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
 
 install(DIRECTORY include/imbbop DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -3,10 +3,12 @@
 
 BUILD      ?= build
 BUILD_ASAN ?= build-asan
+BUILD_FUZZ ?= build-fuzz
+FUZZ_SECONDS ?= 60
 JOBS       ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_ARGS ?=
 
-.PHONY: all setup configure build run test test-sanitize bench format clean
+.PHONY: all setup configure build run test test-sanitize fuzz bench format clean
 
 all: build
 
@@ -25,7 +27,9 @@ build: configure
 run: build
 	./$(BUILD)/imbbop reproduce --out out
 
+# the fuzz targets' smoke run first (skipped without clang), so ctest's summary closes the output
 test: build
+	@JOBS=$(JOBS) bash fuzz/run.sh --smoke $(BUILD_FUZZ) 3
 	ctest --test-dir $(BUILD) -j $(JOBS) --output-on-failure
 
 # the tests under AddressSanitizer and UndefinedBehaviorSanitizer
@@ -34,6 +38,10 @@ test-sanitize: setup
 	cmake --build $(BUILD_ASAN) -j $(JOBS)
 	ctest --test-dir $(BUILD_ASAN) -j $(JOBS) --output-on-failure
 
+# the libFuzzer targets (clang; skipped without it), FUZZ_SECONDS seconds each (fuzz/run.sh)
+fuzz: setup
+	@JOBS=$(JOBS) bash fuzz/run.sh $(BUILD_FUZZ) $(FUZZ_SECONDS)
+
 bench: build
 	./$(BUILD)/bench/imbbop_bench
 
@@ -41,4 +49,4 @@ format:
 	find include src tools tests bench -name '*.h' -o -name '*.cc' | xargs clang-format -i
 
 clean:
-	rm -rf $(BUILD) $(BUILD_ASAN)
+	rm -rf $(BUILD) $(BUILD_ASAN) $(BUILD_FUZZ)

@@ -16,6 +16,24 @@ for p in "${packages[@]}"; do
   fi
 done
 
+# optional: clang and its libFuzzer runtime, for the fuzz targets (make fuzz; make test skips
+# the fuzzing without them). Installed when possible, never required.
+optional=(clang libclang-rt-14-dev)
+optional_missing=()
+for p in "${optional[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    optional_missing+=("$p")
+  fi
+done
+if [ ${#optional_missing[@]} -gt 0 ] && [ "$(id -u)" -eq 0 ]; then
+  echo "setup: installing (optional) ${optional_missing[*]}" >&2
+  if ! { DEBIAN_FRONTEND=noninteractive apt-get update -qq &&
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq --no-install-recommends \
+      "${optional_missing[@]}" >/dev/null; }; then
+    echo "setup: optional ${optional_missing[*]} not installed: fuzzing will be skipped" >&2
+  fi
+fi
+
 if [ ${#missing[@]} -eq 0 ]; then
   exit 0
 fi

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <set>
 
+#include "imbbop/io/escape.h"
 #include "strategies.h"
 
 namespace imbbop::agent {
@@ -169,14 +170,15 @@ std::vector<double> ExpandRange(const std::string& name, const ParamSpec& ps,
     if (colon == std::string::npos) break;
     at = colon + 1;
   }
-  const std::string what = name + ": " + ps.name + " = " + text;
+  const std::string what = name + ": " + ps.name + " = " + io::Escaped(text);
   if (parts.size() != 3) throw StrategyError(what + ": a range is LO:HI:STEP, e.g. 2:12:2");
   double lo = 0.0, hi = 0.0, step = 0.0;
   const char* part_names[] = {"LO", "HI", "STEP"};
   double* part_values[] = {&lo, &hi, &step};
   for (int i = 0; i < 3; ++i) {
     if (!ParseNumber(parts[i], *part_values[i])) {
-      throw StrategyError(what + ": " + part_names[i] + " '" + parts[i] + "' is not a number");
+      throw StrategyError(what + ": " + part_names[i] + " '" + io::Escaped(parts[i]) +
+                          "' is not a number");
     }
   }
   if (step <= 0.0) throw StrategyError(what + ": STEP must be > 0");
@@ -218,8 +220,8 @@ ParsedSpec ParseRanges(std::string_view text_in, std::string_view role) {
     for (const StrategyInfo& i : Strategies()) {
       if (i.role == role) known += (known.empty() ? "" : ", ") + i.name;
     }
-    throw StrategyError("unknown " + std::string(role) + " strategy '" + name + "' (known: " +
-                        known + "; aliases " + (role == "striker" ? "s1..s5" : "g1..g3") + ")");
+    throw StrategyError("unknown " + std::string(role) + " strategy '" + io::Escaped(name) +
+                        "' (known: " + known + "; aliases " + (role == "striker" ? "s1..s5" : "g1..g3") + ")");
   }
   if (info->role != role) {
     throw StrategyError("'" + name + "' is a " + info->role + " strategy, not a " +
@@ -229,7 +231,7 @@ ParsedSpec ParseRanges(std::string_view text_in, std::string_view role) {
   for (const ParamSpec& p : info->params) parsed.values.push_back({p.default_value});
   std::set<std::string> given;
   if (open != std::string::npos) {
-    if (text.back() != ')') throw StrategyError("missing ')' in '" + text + "'");
+    if (text.back() != ')') throw StrategyError("missing ')' in '" + io::Escaped(text) + "'");
     const std::string inner = text.substr(open + 1, text.size() - open - 2);
     std::size_t at = 0;
     while (at <= inner.size()) {
@@ -239,11 +241,12 @@ ParsedSpec ParseRanges(std::string_view text_in, std::string_view role) {
       at = comma == std::string::npos ? inner.size() + 1 : comma + 1;
       if (item.empty()) {
         if (inner.find_first_not_of(" \t") == std::string::npos) break;  // "name()"
-        throw StrategyError("empty parameter in '" + text + "'");
+        throw StrategyError("empty parameter in '" + io::Escaped(text) + "'");
       }
       const auto eq = item.find('=');
       if (eq == std::string::npos) {
-        throw StrategyError("parameter '" + item + "' of " + name + " is not key=value");
+        throw StrategyError("parameter '" + io::Escaped(item) + "' of " + name +
+                            " is not key=value");
       }
       const std::string key = Trim(item.substr(0, eq));
       const std::string value = Trim(item.substr(eq + 1));
@@ -254,11 +257,12 @@ ParsedSpec ParseRanges(std::string_view text_in, std::string_view role) {
       if (index == info->params.size()) {
         std::string known;
         for (const ParamSpec& p : info->params) known += (known.empty() ? "" : ", ") + p.name;
-        throw StrategyError("unknown parameter '" + key + "' of " + name +
+        throw StrategyError("unknown parameter '" + io::Escaped(key) + "' of " + name +
                             (known.empty() ? " (it takes none)" : " (known: " + known + ")"));
       }
       if (!given.insert(key).second) {
-        throw StrategyError(name + ": parameter " + key + " is given twice in '" + text + "'");
+        throw StrategyError(name + ": parameter " + key + " is given twice in '" +
+                            io::Escaped(text) + "'");
       }
       const ParamSpec& ps = info->params[index];
       if (value.find(':') != std::string::npos) {
@@ -268,10 +272,11 @@ ParsedSpec ParseRanges(std::string_view text_in, std::string_view role) {
       }
       double v = 0.0;
       if (!ParseNumber(value, v)) {
-        throw StrategyError(name + ": " + key + " = '" + value + "' is not a number");
+        throw StrategyError(name + ": " + key + " = '" + io::Escaped(value) + "' is not a number");
       }
       if (v < ps.min || v > ps.max) {
-        throw StrategyError(name + ": " + key + " = " + value + " is out of range [" + Num(ps.min) +
+        throw StrategyError(name + ": " + key + " = " + io::Escaped(value) + " is out of range [" +
+                            Num(ps.min) +
                             ", " + Num(ps.max) + "] (" + ps.doc + ")");
       }
       parsed.values[index] = {v};
@@ -280,7 +285,7 @@ ParsedSpec ParseRanges(std::string_view text_in, std::string_view role) {
   double combinations = 1;
   for (const std::vector<double>& v : parsed.values) combinations *= static_cast<double>(v.size());
   if (combinations > kMaxCombinations) {
-    throw StrategyError("'" + text + "' expands to " + Num(combinations) +
+    throw StrategyError("'" + io::Escaped(text) + "' expands to " + Num(combinations) +
                         " combinations, more than the " + Num(kMaxCombinations) + " allowed");
   }
   return parsed;
@@ -308,7 +313,7 @@ std::vector<StrategySpec> Expand(const ParsedSpec& parsed) {
 StrategySpec ParseStrategy(std::string_view text, std::string_view role) {
   const ParsedSpec parsed = ParseRanges(text, role);
   if (parsed.has_range) {
-    throw StrategyError("'" + Trim(text) +
+    throw StrategyError("'" + io::Escaped(Trim(text)) +
                         "' has a range (LO:HI:STEP), which stands for several strategies: give "
                         "it as a list (ParseStrategyList, e.g. --striker)");
   }

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstring>
 #include <mutex>
+#include <system_error>
 #include <thread>
 
 #include "imbbop/agent/belief.h"
@@ -358,10 +359,23 @@ StudyResult RunStudy(const StudyConfig& cfg) {
   };
   const int threads = std::max(1, std::min<int>(cfg.threads, static_cast<int>(work.size())));
   std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+  // a thread the system cannot create is done without: the results do not depend on the count
+  for (int t = 1; t < threads; ++t) {
+    try {
+      pool.emplace_back(worker);
+    } catch (const std::system_error&) {
+      break;
+    }
+  }
+  std::thread main_worker;
   if (cfg.progress) {
+    try {
+      main_worker = std::thread(worker);
+    } catch (const std::system_error&) {
+    }
+  }
+  if (main_worker.joinable()) {
     // the calling thread reports progress while the others work, then joins them
-    std::thread main_worker(worker);
     while (done.load() < total && next.load() <= work.size()) {
       cfg.progress(done.load(), total);
       if (done.load() >= total) break;
@@ -369,10 +383,10 @@ StudyResult RunStudy(const StudyConfig& cfg) {
       if (next.load() >= work.size() && done.load() >= total) break;
     }
     main_worker.join();
-    cfg.progress(total, total);
   } else {
     worker();
   }
+  if (cfg.progress) cfg.progress(total, total);
   for (std::thread& t : pool) t.join();
 
   StudyResult out;

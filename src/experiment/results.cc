@@ -9,12 +9,14 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <random>
 #include <stdexcept>
 #include <system_error>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "imbbop/experiment/result_set.h"
 #include "imbbop/experiment/stats.h"
 
 namespace imbbop::experiment {
@@ -283,25 +285,21 @@ std::string StudyCsv(const StudyResult& result) {
 }
 
 void WriteFileAtomic(const std::string& path, std::string_view text) {
-  const std::string tmp = path + ".tmp";
-  const auto fail = [&](int err) {
+  // a name of this call's own (O_EXCL): two writers of one path never share a temporary file
+  std::random_device rd;
+  const std::string tmp =
+      fmt::format("{}.{:08x}{:08x}.tmp", path, static_cast<unsigned>(rd()), static_cast<unsigned>(rd()));
+  try {
+    WriteNewFile(tmp, text);  // fsynced: on the disk before it takes the old file's place
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(fmt::format("cannot write {}: {}", path, e.what()));
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int err = errno;
     std::error_code ec;
     std::filesystem::remove(tmp, ec);
-    return std::runtime_error(fmt::format("cannot write {}: {}", path, std::strerror(err)));
-  };
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (f == nullptr) throw fail(errno);
-  int err = 0;
-  if (!text.empty() && std::fwrite(text.data(), 1, text.size(), f) != text.size()) {
-    err = errno != 0 ? errno : EIO;
+    throw std::runtime_error(fmt::format("cannot write {}: {}", path, std::strerror(err)));
   }
-  if (std::fflush(f) != 0 && err == 0) err = errno;
-  if (std::ferror(f) != 0 && err == 0) err = EIO;
-  // on the disk before it takes the old file's place
-  if (err == 0 && fsync(fileno(f)) != 0) err = errno;
-  if (std::fclose(f) != 0 && err == 0) err = errno;
-  if (err != 0) throw fail(err);
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw fail(errno);
 }
 
 namespace {

@@ -6,6 +6,9 @@
 
 #include <fmt/core.h>
 
+#include "imbbop/io/escape.h"
+#include "imbbop/io/limits.h"
+
 namespace imbbop::io {
 namespace {
 
@@ -25,11 +28,17 @@ class Reader {
     return i_ >= s_.size();
   }
 
-  Node Read() {
+  // depth: the number of lists around the node (0 at the top); bounded by kMaxCommandDepth so
+  // that the recursion cannot overflow the stack
+  Node Read(int depth = 0) {
     SkipSpace();
     if (i_ >= s_.size()) throw ProtocolError("unexpected end of command");
     if (s_[i_] == ')') throw ProtocolError("unbalanced ')'");
     if (s_[i_] == '(') {
+      if (depth >= limits::kMaxCommandDepth) {
+        throw ProtocolError(
+            fmt::format("command nested deeper than {} levels", limits::kMaxCommandDepth));
+      }
       ++i_;
       Node n;
       n.is_list = true;
@@ -40,7 +49,7 @@ class Reader {
           ++i_;
           return n;
         }
-        n.list.push_back(Read());
+        n.list.push_back(Read(depth + 1));
       }
     }
     Node n;
@@ -75,7 +84,7 @@ double Number(const Node& n, std::string_view what) {
   const char* e = b + n.atom.size();
   const auto [p, ec] = std::from_chars(b, e, v);
   if (ec != std::errc() || p != e || !std::isfinite(v)) {
-    throw ProtocolError(fmt::format("{}: '{}' is not a finite number", what, n.atom));
+    throw ProtocolError(fmt::format("{}: '{}' is not a finite number", what, Escaped(n.atom)));
   }
   return v;
 }
@@ -97,7 +106,7 @@ std::vector<ClientCommand> ParsePlayerCommands(std::string_view text) {
   while (!r.AtEnd()) {
     const Node n = r.Read();
     if (!n.is_list || n.list.empty() || n.list[0].is_list) {
-      throw ProtocolError(fmt::format("malformed command '{}'", text));
+      throw ProtocolError(fmt::format("malformed command '{}'", Escaped(text)));
     }
     ClientCommand c;
     c.name = n.list[0].atom;
@@ -134,7 +143,7 @@ std::vector<ClientCommand> ParsePlayerCommands(std::string_view text) {
       // no effect in this simulator (tackle: a later issue)
       c.kind = ClientCommand::Kind::kIgnored;
     } else {
-      throw ProtocolError(fmt::format("unknown player command '{}'", nm));
+      throw ProtocolError(fmt::format("unknown player command '{}'", Escaped(nm)));
     }
     out.push_back(std::move(c));
   }
@@ -145,23 +154,25 @@ std::vector<ClientCommand> ParsePlayerCommands(std::string_view text) {
 TrainerCommand ParseTrainerCommand(std::string_view text) {
   Reader r(text);
   const Node n = r.Read();
-  if (!r.AtEnd()) throw ProtocolError(fmt::format("trailing text after '{}'", text));
+  if (!r.AtEnd()) throw ProtocolError(fmt::format("trailing text after '{}'", Escaped(text)));
   if (!n.is_list || n.list.empty() || n.list[0].is_list) {
-    throw ProtocolError(fmt::format("malformed trainer command '{}'", text));
+    throw ProtocolError(fmt::format("malformed trainer command '{}'", Escaped(text)));
   }
   const std::string& nm = n.list[0].atom;
   TrainerCommand t;
   if (nm == "change_mode") {
     Arity(n, 1, 1, nm);
     const auto mode = ParsePlayMode(n.list[1].atom);
-    if (!mode) throw ProtocolError(fmt::format("unknown play mode '{}'", n.list[1].atom));
+    if (!mode) {
+      throw ProtocolError(fmt::format("unknown play mode '{}'", Escaped(n.list[1].atom)));
+    }
     t.kind = TrainerCommand::Kind::kChangeMode;
     t.mode = *mode;
     return t;
   }
   if (nm == "move") {
     if (n.list.size() < 4 || !n.list[1].is_list || n.list[1].list.empty()) {
-      throw ProtocolError(fmt::format("malformed trainer move '{}'", text));
+      throw ProtocolError(fmt::format("malformed trainer move '{}'", Escaped(text)));
     }
     const Node& obj = n.list[1];
     const std::size_t nums = n.list.size() - 2;
@@ -194,14 +205,14 @@ TrainerCommand ParseTrainerCommand(std::string_view text) {
       t.unum = static_cast<int>(u);
       return t;
     }
-    throw ProtocolError(fmt::format("trainer move of unknown object in '{}'", text));
+    throw ProtocolError(fmt::format("trainer move of unknown object in '{}'", Escaped(text)));
   }
   if (nm == "look" || nm == "eye" || nm == "ear" || nm == "start" || nm == "recover" ||
       nm == "check_ball" || nm == "team_names" || nm == "say" || nm == "done") {
     t.kind = TrainerCommand::Kind::kIgnored;
     return t;
   }
-  throw ProtocolError(fmt::format("unknown trainer command '{}'", nm));
+  throw ProtocolError(fmt::format("unknown trainer command '{}'", Escaped(nm)));
 }
 
 }  // namespace imbbop::io

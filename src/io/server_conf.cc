@@ -14,6 +14,10 @@
 
 #include <fmt/format.h>
 
+#include "imbbop/io/escape.h"
+#include "imbbop/io/input_file.h"
+#include "imbbop/io/limits.h"
+
 namespace imbbop::io {
 namespace {
 
@@ -255,13 +259,36 @@ bool ParseNumber(std::string_view text, double& out) {
   return true;
 }
 
+// true if raw is one quoted string: 'TEXT' or "TEXT" with no quote of its kind inside
+bool ProperlyQuoted(std::string_view raw) {
+  return raw.size() >= 2 && (raw.front() == '\'' || raw.front() == '"') &&
+         raw.find(raw.front(), 1) == raw.size() - 1;
+}
+
+// why a kept raw value could not be written back as one value ("" if it can): a control
+// character (a newline would start a line of its own), or both kinds of quote unquoted
+std::string RawProblem(std::string_view raw) {
+  for (const char c : raw) {
+    const auto u = static_cast<unsigned char>(c);
+    if ((u < 0x20 && c != '\t') || u == 0x7f) {
+      return fmt::format("the value has a control character (0x{:02x})", static_cast<unsigned>(u));
+    }
+  }
+  if (!ProperlyQuoted(raw) && raw.find('\'') != std::string_view::npos &&
+      raw.find('"') != std::string_view::npos) {
+    return "the value has both ' and \" quotes (a server.conf value cannot hold both)";
+  }
+  return {};
+}
+
 // Applies one key and its (trimmed, raw) value; where ("FILE:LINE" or a source) starts messages.
 void ApplyKeyValue(std::string_view key, std::string_view value, std::string_view where,
                    Params& params, std::vector<std::string>& warnings) {
   std::string_view prefix, name;
   if (!SplitKey(key, prefix, name)) {
     throw ConfError(
-        fmt::format("{}: '{}': not a key of the form server::NAME or player::NAME", where, key));
+        fmt::format("{}: '{}': not a key of the form server::NAME or player::NAME", where,
+                    Escaped(key)));
   }
   if (value.empty()) throw ConfError(fmt::format("{}: {}: missing value", where, key));
 
@@ -275,15 +302,15 @@ void ApplyKeyValue(std::string_view key, std::string_view value, std::string_vie
     } else if (flag_like && value == "false") {
       v = 0.0;
     } else if (!ParseNumber(value, v)) {
-      throw ConfError(fmt::format("{}: {}: '{}' is not a number{}", where, key, value,
+      throw ConfError(fmt::format("{}: {}: '{}' is not a number{}", where, key, Escaped(value),
                                   info->check == ParamCheck::kBool ? " or true/false" : ""));
     }
     if (!std::isfinite(v)) {
-      throw ConfError(fmt::format("{}: {} = {}: must be finite", where, key, value));
+      throw ConfError(fmt::format("{}: {} = {}: must be finite", where, key, Escaped(value)));
     }
     if (!SatisfiesCheck(info->check, v)) {
       throw ConfError(
-          fmt::format("{}: {} = {}: {}", where, key, value, DescribeCheck(info->check)));
+          fmt::format("{}: {} = {}: {}", where, key, Escaped(value), DescribeCheck(info->check)));
     }
     params.*(info->member) = v;
     return;
@@ -293,6 +320,10 @@ void ApplyKeyValue(std::string_view key, std::string_view value, std::string_vie
   const bool known = (prefix == kServer && Contains(kOtherServerNames, name)) ||
                      (prefix == kPlayer && Contains(kOtherPlayerNames, name));
   if (known) {
+    // kept values are written back by FormatServerConf: each must read back as itself
+    if (const std::string why = RawProblem(value); !why.empty()) {
+      throw ConfError(fmt::format("{}: {}: {}", where, key, why));
+    }
     for (auto& [k, v] : params.other) {
       if (k == key) {
         v = std::string(value);
@@ -303,7 +334,7 @@ void ApplyKeyValue(std::string_view key, std::string_view value, std::string_vie
     return;
   }
 
-  warnings.push_back(fmt::format("{}: unknown key '{}' (ignored)", where, key));
+  warnings.push_back(fmt::format("{}: unknown key '{}' (ignored)", where, Escaped(key)));
 }
 
 // line with its comments removed (a block comment becomes one space). in_block carries an open
@@ -350,28 +381,31 @@ void ApplyLine(std::string_view content, std::string_view where, Params& params,
   if (p > 0 && content.substr(p, 2) == "::") n = NameLength(content.substr(p + 2));
   if (n == 0) {
     throw ConfError(
-        fmt::format("{}: '{}': not a line of the form server::NAME = VALUE", where, content));
+        fmt::format("{}: '{}': not a line of the form server::NAME = VALUE", where,
+                    Escaped(content)));
   }
   const std::string_view key = content.substr(0, p + 2 + n);
   std::string_view rest = Trim(content.substr(key.size()));
   if (rest.empty() || rest.front() != '=') {
-    throw ConfError(fmt::format("{}: {}: expected '{} = VALUE'", where, key, key));
+    throw ConfError(
+        fmt::format("{}: {}: expected '{} = VALUE'", where, Escaped(key), Escaped(key)));
   }
   const std::string_view value = Trim(rest.substr(1));
   if (!value.empty() && (value.front() == '\'' || value.front() == '"')) {
     const std::size_t close = value.find(value.front(), 1);
     if (close == std::string_view::npos) {
-      throw ConfError(fmt::format("{}: {}: unterminated string {}", where, key, value));
+      throw ConfError(
+          fmt::format("{}: {}: unterminated string {}", where, Escaped(key), Escaped(value)));
     }
     if (close + 1 != value.size()) {
-      throw ConfError(fmt::format("{}: {}: unexpected '{}' after the value", where, key,
-                                  Trim(value.substr(close + 1))));
+      throw ConfError(fmt::format("{}: {}: unexpected '{}' after the value", where,
+                                  Escaped(key), Escaped(Trim(value.substr(close + 1)))));
     }
   } else {
     const std::size_t space = value.find_first_of(" \t");
     if (space != std::string_view::npos) {
-      throw ConfError(fmt::format("{}: {}: unexpected '{}' after the value", where, key,
-                                  Trim(value.substr(space))));
+      throw ConfError(fmt::format("{}: {}: unexpected '{}' after the value", where,
+                                  Escaped(key), Escaped(Trim(value.substr(space)))));
     }
   }
   ApplyKeyValue(key, value, where, params, warnings);
@@ -389,15 +423,15 @@ std::string FormatValue(const ParamInfo& info, double v) {
   }
 }
 
-// A kept raw value, quoted if it would not read back as one token.
+// A kept raw value, quoted if it would not read back as one token: in ' unless it holds one,
+// else in " (RawProblem rejected a value with both at input).
 std::string FormatRaw(const std::string& raw) {
-  const bool quoted =
-      raw.size() >= 2 && (raw.front() == '\'' || raw.front() == '"') && raw.back() == raw.front();
-  if (quoted) return raw;
+  if (ProperlyQuoted(raw)) return raw;
   const bool plain = !raw.empty() && raw.find_first_of(" \t'\"#") == std::string::npos &&
                      raw.find("//") == std::string::npos && raw.find("/*") == std::string::npos;
   if (plain) return raw;
-  return "'" + raw + "'";
+  const char q = raw.find('\'') == std::string::npos ? '\'' : '"';
+  return q + raw + q;
 }
 
 }  // namespace
@@ -407,6 +441,8 @@ void ApplyConfText(std::string_view text, std::string_view source, Params& param
   // work on copies so that a bad file changes nothing
   Params result = params;
   std::vector<std::string> found;
+  std::size_t more_unknown = 0;  // unknown keys beyond the first kMaxNamedWarnings, counted
+  const std::string shown_source = Escaped(source);
   bool in_block = false;
   std::size_t block_line = 0;
   std::size_t line_no = 0;
@@ -420,15 +456,23 @@ void ApplyConfText(std::string_view text, std::string_view source, Params& param
     if (in_block && !was_in_block) block_line = line_no;
     const std::string_view trimmed = Trim(content);
     if (trimmed.empty()) continue;
-    ApplyLine(trimmed, fmt::format("{}:{}", source, line_no), result, found);
+    ApplyLine(trimmed, fmt::format("{}:{}", shown_source, line_no), result, found);
+    if (found.size() > limits::kMaxNamedWarnings) {
+      found.pop_back();
+      ++more_unknown;
+    }
+  }
+  if (more_unknown > 0) {
+    found.push_back(fmt::format("{}: and {} more unknown key{} (ignored)", shown_source,
+                                more_unknown, more_unknown == 1 ? "" : "s"));
   }
   if (in_block) {
-    throw ConfError(fmt::format("{}:{}: unterminated /* comment", source, block_line));
+    throw ConfError(fmt::format("{}:{}: unterminated /* comment", shown_source, block_line));
   }
   try {
     result.Validate();
   } catch (const std::invalid_argument& e) {
-    throw ConfError(fmt::format("{}: {}", source, e.what()));
+    throw ConfError(fmt::format("{}: {}", shown_source, e.what()));
   }
   params = std::move(result);
   warnings.insert(warnings.end(), std::make_move_iterator(found.begin()),
@@ -436,16 +480,14 @@ void ApplyConfText(std::string_view text, std::string_view source, Params& param
 }
 
 void ApplyConfFile(const std::string& path, Params& params, std::vector<std::string>& warnings) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) {
-    throw ConfError(fmt::format("cannot read {}: is a directory", path));
+  // a regular file of at most kMaxConfBytes, opened without blocking
+  std::string contents;
+  try {
+    contents = ReadInputFile(path, limits::kMaxConfBytes);
+  } catch (const InputFileError& e) {
+    throw ConfError(e.what());
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfError(fmt::format("cannot read {}: {}", path, std::strerror(errno)));
-  std::ostringstream contents;
-  contents << in.rdbuf();
-  if (in.bad()) throw ConfError(fmt::format("cannot read {}: read error", path));
-  ApplyConfText(contents.str(), path, params, warnings);
+  ApplyConfText(contents, path, params, warnings);
 }
 
 void ApplyOption(std::string_view key, std::string_view value, std::string_view source,

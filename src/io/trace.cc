@@ -1,13 +1,23 @@
 #include "imbbop/io/trace.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstddef>
+#include <cstdint>
 #include <fstream>
+#include <limits>
 #include <map>
+#include <sstream>
+#include <string_view>
+#include <utility>
 
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
+#include "imbbop/io/escape.h"
+#include "imbbop/io/input_file.h"
+#include "imbbop/io/limits.h"
 #include "imbbop/io/protocol.h"
 #include "imbbop/io/server_conf.h"
 #include "imbbop/sim/step.h"
@@ -18,132 +28,247 @@ namespace {
 using nlohmann::json;
 
 [[noreturn]] void Fail(const std::string& path, int line, const std::string& what) {
-  throw TraceError(fmt::format("{}:{}: {}", path, line, what));
+  // the path and what (which may quote the trace) escaped: one line, bounded
+  throw TraceError(fmt::format("{}:{}: {}", Escaped(path), line,
+                               Escaped(what, limits::kMaxMessageChars)));
 }
 
-double Num(const json& j, const char* key, const std::string& path, int line) {
-  if (!j.contains(key) || !j[key].is_number())
-    Fail(path, line, fmt::format("missing number '{}'", key));
-  return j[key].get<double>();
+// j[key], or nullptr when j is not an object or has no key (a const operator[] on a missing key
+// would read past the object)
+const json* Field(const json& j, const char* key) {
+  if (!j.is_object()) return nullptr;
+  const auto it = j.find(key);
+  return it == j.end() ? nullptr : &*it;
 }
 
-Vec2 Pair(const json& j, const std::string& path, int line, const char* what) {
-  if (!j.is_array() || j.size() < 2 || !j[0].is_number() || !j[1].is_number()) {
-    Fail(path, line, fmt::format("'{}' is not a pair of numbers", what));
+// j[key], which must be present
+const json& Need(const json& j, const char* key, const std::string& path, int line) {
+  const json* f = Field(j, key);
+  if (f == nullptr) Fail(path, line, fmt::format("missing '{}'", key));
+  return *f;
+}
+
+double Num(const json& j, const char* key, const std::string& path, int line,
+           const std::string& who = std::string()) {
+  const json* f = Field(j, key);
+  if (f == nullptr || !f->is_number())
+    Fail(path, line, fmt::format("{}missing number '{}'", who, key));
+  return f->get<double>();
+}
+
+// j as an int, which must be a whole number in lo..hi: checked before any conversion, so that
+// 4294967297 does not wrap to 1, 1.5 is not truncated and 1e300 is not cast (undefined)
+int Int(const json& j, const std::string& what, int lo, int hi, const std::string& path, int line) {
+  bool ok = false;
+  std::int64_t v = 0;
+  if (j.is_number_unsigned()) {
+    const std::uint64_t u = j.get<std::uint64_t>();
+    ok = hi >= 0 && u <= static_cast<std::uint64_t>(hi);
+    v = ok ? static_cast<std::int64_t>(u) : 0;
+    ok = ok && v >= lo;
+  } else if (j.is_number_integer()) {
+    v = j.get<std::int64_t>();
+    ok = v >= lo && v <= hi;
+  } else if (j.is_number_float()) {
+    const double d = j.get<double>();
+    ok = d >= lo && d <= hi && d == std::floor(d);
+    v = ok ? static_cast<std::int64_t>(d) : 0;
   }
-  return {j[0].get<double>(), j[1].get<double>()};
+  if (!ok) Fail(path, line, fmt::format("'{}' is not an integer in {}..{}", what, lo, hi));
+  return static_cast<int>(v);
 }
+
+bool Bool(const json& j, const char* key, const std::string& path, int line,
+          const std::string& who) {
+  const json* f = Field(j, key);
+  if (f == nullptr) return false;
+  if (!f->is_boolean()) Fail(path, line, fmt::format("{}'{}' is not true or false", who, key));
+  return f->get<bool>();
+}
+
+// a pair of numbers [x, y]; j may be nullptr (missing)
+Vec2 Pair(const json* j, const std::string& path, int line, const std::string& what) {
+  if (j == nullptr || !j->is_array() || j->size() < 2 || !(*j)[0].is_number() ||
+      !(*j)[1].is_number()) {
+    Fail(path, line, fmt::format("'{}' is missing or not a pair of numbers [x, y]", what));
+  }
+  return {(*j)[0].get<double>(), (*j)[1].get<double>()};
+}
+
+// x, y, vx, vy of the ball; j may be nullptr (missing)
+std::array<double, 4> Ball(const json* j, const std::string& path, int line, const char* what) {
+  if (j == nullptr || !j->is_array() || j->size() != 4 ||
+      !std::all_of(j->begin(), j->end(), [](const json& v) { return v.is_number(); })) {
+    Fail(path, line, fmt::format("'{}' is missing or not 4 numbers [x, y, vx, vy]", what));
+  }
+  return {(*j)[0].get<double>(), (*j)[1].get<double>(), (*j)[2].get<double>(),
+          (*j)[3].get<double>()};
+}
+
+constexpr int kMaxInt = std::numeric_limits<int>::max();
 
 TraceState ReadState(const json& j, const std::map<std::string, int>& slots,
                      const std::string& path, int line) {
   TraceState s;
-  if (!j.contains("pmode") || !j["pmode"].is_string()) Fail(path, line, "missing 'pmode'");
-  s.pmode_name = j["pmode"].get<std::string>();
+  const json* pmode = Field(j, "pmode");
+  if (pmode == nullptr || !pmode->is_string()) Fail(path, line, "missing 'pmode'");
+  s.pmode_name = pmode->get<std::string>();
   const auto mode = ParsePlayMode(s.pmode_name);
   if (!mode) Fail(path, line, fmt::format("unknown play mode '{}'", s.pmode_name));
   s.pmode = *mode;
-  if (j.contains("t_next")) {
-    s.t = j["t_next"].get<int>();
-  } else if (j.contains("t")) {
-    s.t = j["t"].get<int>();
+  if (const json* t = Field(j, "t_next")) {
+    s.t = Int(*t, "t_next", 0, kMaxInt, path, line);
+  } else if (const json* t0 = Field(j, "t")) {
+    s.t = Int(*t0, "t", 0, kMaxInt, path, line);
   }
-  if (j.contains("score") && j["score"].is_array() && j["score"].size() == 2) {
-    s.score = {j["score"][0].get<int>(), j["score"][1].get<int>()};
+  if (const json* score = Field(j, "score")) {
+    if (!score->is_array() || score->size() != 2) Fail(path, line, "'score' is not [left, right]");
+    s.score = {Int((*score)[0], "score", 0, kMaxInt, path, line),
+               Int((*score)[1], "score", 0, kMaxInt, path, line)};
   }
-  if (!j.contains("ball") || !j["ball"].is_array() || j["ball"].size() != 4) {
-    Fail(path, line, "missing 'ball' [x, y, vx, vy]");
-  }
-  const json& b = j["ball"];
-  s.ball_pos = {b[0].get<double>(), b[1].get<double>()};
-  s.ball_vel = {b[2].get<double>(), b[3].get<double>()};
-  if (!j.contains("players") || !j["players"].is_object()) Fail(path, line, "missing 'players'");
-  for (const auto& [key, p] : j["players"].items()) {
+  const std::array<double, 4> b = Ball(Field(j, "ball"), path, line, "ball");
+  s.ball_pos = {b[0], b[1]};
+  s.ball_vel = {b[2], b[3]};
+  const json* players = Field(j, "players");
+  if (players == nullptr || !players->is_object()) Fail(path, line, "missing 'players'");
+  for (const auto& [key, p] : players->items()) {
     const auto it = slots.find(key);
     if (it == slots.end()) Fail(path, line, fmt::format("player '{}' is not a client", key));
+    const std::string who = fmt::format("player '{}': ", key);
+    if (!p.is_object()) Fail(path, line, who + "not an object");
     TracePlayer tp;
     tp.slot = it->second;
-    tp.pos = Pair(p["pos"], path, line, "pos");
-    tp.vel = Pair(p["vel"], path, line, "vel");
-    tp.body = Num(p, "body", path, line);
-    tp.neck = Num(p, "neck", path, line);
-    tp.stamina = Num(p, "stamina", path, line);
-    tp.effort = Num(p, "effort", path, line);
-    tp.recovery = Num(p, "recovery", path, line);
-    tp.capacity = Num(p, "capacity", path, line);
-    tp.goalie = p.value("goalie", false);
-    tp.kicked = p.value("kicked", false);
+    tp.pos = Pair(Field(p, "pos"), path, line, who + "pos");
+    tp.vel = Pair(Field(p, "vel"), path, line, who + "vel");
+    tp.body = Num(p, "body", path, line, who);
+    tp.neck = Num(p, "neck", path, line, who);
+    tp.stamina = Num(p, "stamina", path, line, who);
+    tp.effort = Num(p, "effort", path, line, who);
+    tp.recovery = Num(p, "recovery", path, line, who);
+    tp.capacity = Num(p, "capacity", path, line, who);
+    tp.goalie = Bool(p, "goalie", path, line, who);
+    tp.kicked = Bool(p, "kicked", path, line, who);
     s.players.push_back(tp);
   }
   return s;
 }
 
+// one line as JSON, nested at most kMaxJsonDepth deep (checked while parsing, before anything
+// recursive such as dump() or a copy can touch it)
+json ParseRecord(std::string_view text, const std::string& path, int line) {
+  try {
+    return json::parse(text, [&](int depth, json::parse_event_t event, json&) {
+      if ((event == json::parse_event_t::object_start ||
+           event == json::parse_event_t::array_start) &&
+          depth >= limits::kMaxJsonDepth) {
+        Fail(path, line, fmt::format("JSON nested deeper than {} levels", limits::kMaxJsonDepth));
+      }
+      return true;
+    });
+  } catch (const json::exception& e) {
+    // a syntax error, or a number beyond double (out_of_range 406)
+    Fail(path, line, fmt::format("not a JSON line ({})", e.what()));
+  }
+}
+
 }  // namespace
 
 Trace LoadTrace(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw TraceError(fmt::format("cannot read {}", path));
+  // a regular file of at most kMaxTraceBytes, opened without blocking
+  std::string contents;
+  try {
+    contents = ReadInputFile(path, limits::kMaxTraceBytes);
+  } catch (const InputFileError& e) {
+    throw TraceError(e.what());
+  }
+  return ParseTrace(contents, path);
+}
+
+Trace ParseTrace(std::string_view contents, const std::string& path) {
   Trace tr;
   tr.path = path;
   std::map<std::string, int> slots;
-  std::string text;
   int line = 0;
   bool have_header = false, have_initial = false;
-  while (std::getline(in, text)) {
+  for (std::size_t at = 0; at < contents.size();) {
+    std::size_t end = contents.find('\n', at);
+    if (end == std::string_view::npos) end = contents.size();
+    const std::string_view text = contents.substr(at, end - at);
+    at = end + 1;
     ++line;
-    if (text.find_first_not_of(" \t\r") == std::string::npos) continue;
-    json j;
+    if (text.find_first_not_of(" \t\r") == std::string_view::npos) continue;
+    const json j = ParseRecord(text, path, line);
+    const json* kind_field = Field(j, "kind");
+    if (kind_field == nullptr || !kind_field->is_string()) Fail(path, line, "record has no 'kind'");
     try {
-      j = json::parse(text);
-    } catch (const json::parse_error& e) {
-      Fail(path, line, fmt::format("not a JSON line ({})", e.what()));
-    }
-    if (!j.is_object() || !j.contains("kind") || !j["kind"].is_string()) {
-      Fail(path, line, "record has no 'kind'");
-    }
-    try {
-      const std::string kind = j["kind"].get<std::string>();
+      const std::string kind = kind_field->get<std::string>();
       if (kind == "header") {
+        if (have_header) Fail(path, line, "a second header record");
         have_header = true;
+        tr.header_line = line;
         tr.scenario = j.value("scenario", std::string());
         tr.description = j.value("description", std::string());
-        if (j.contains("server_options")) {
-          for (const auto& [k, v] : j["server_options"].items()) {
+        if (const json* opts = Field(j, "server_options")) {
+          if (!opts->is_object()) Fail(path, line, "'server_options' is not an object");
+          for (const auto& [k, v] : opts->items()) {
             tr.server_options.emplace_back(k, v.is_string() ? v.get<std::string>() : v.dump());
           }
         }
-        if (!j.contains("clients") || !j["clients"].is_array()) Fail(path, line, "no 'clients'");
-        for (const json& c : j["clients"]) {
+        const json* clients = Field(j, "clients");
+        if (clients == nullptr || !clients->is_array()) Fail(path, line, "no 'clients'");
+        for (const json& c : *clients) {
           TraceClient tc;
           tc.key = c.at("key").get<std::string>();
           tc.team = c.at("team").get<std::string>();
           const std::string side = c.at("side").get<std::string>();
           if (side != "l" && side != "r") Fail(path, line, fmt::format("bad side '{}'", side));
           tc.side = side == "l" ? Side::kLeft : Side::kRight;
-          tc.unum = c.at("unum").get<int>();
-          if (tc.unum < 1 || tc.unum > kTeamSize) Fail(path, line, "uniform number not 1..11");
-          tc.goalie = c.value("goalie", false);
+          tc.unum = Int(c.at("unum"), "unum", 1, kTeamSize, path, line);
+          tc.goalie = Bool(c, "goalie", path, line, fmt::format("client '{}': ", tc.key));
           tc.slot = SlotOf(tc.side, tc.unum);
+          if (slots.count(tc.key) != 0) {
+            Fail(path, line, fmt::format("client '{}' is listed twice", tc.key));
+          }
+          for (const TraceClient& o : tr.clients) {
+            if (o.slot == tc.slot) {
+              Fail(path, line,
+                   fmt::format("clients '{}' and '{}' are the same player {} {} (listed twice)",
+                               o.key, tc.key, side, tc.unum));
+            }
+          }
           slots[tc.key] = tc.slot;
           tr.clients.push_back(tc);
         }
       } else if (kind == "initial") {
         if (!have_header) Fail(path, line, "'initial' before 'header'");
+        if (have_initial) Fail(path, line, "a second initial record");
         have_initial = true;
+        tr.initial_line = line;
         tr.initial = ReadState(j, slots, path, line);
-        if (j.contains("setup") && j["setup"].is_array() && j.contains("state_before_setup")) {
-          for (const json& st : j["setup"]) tr.setup.push_back(st.at("cmd").get<std::string>());
-          const json& b = j["state_before_setup"];
+        const json* setup = Field(j, "setup");
+        const json* before = Field(j, "state_before_setup");
+        if (setup != nullptr && setup->is_array() && before != nullptr) {
+          for (const json& st : *setup) tr.setup.push_back(st.at("cmd").get<std::string>());
+          const json& b = *before;
+          if (!b.is_object()) Fail(path, line, "'state_before_setup' is not an object");
           tr.before_setup_pmode = b.value("pmode", std::string());
-          tr.before_setup_ball = b.at("ball").get<std::vector<double>>();
-          for (const auto& [key, pj] : b.at("players").items()) {
+          const std::array<double, 4> ball =
+              Ball(Field(b, "ball"), path, line, "state_before_setup ball");
+          tr.before_setup_ball.assign(ball.begin(), ball.end());
+          const json& players = Need(b, "players", path, line);
+          if (!players.is_object())
+            Fail(path, line, "'state_before_setup' players is not an object");
+          for (const auto& [key, pj] : players.items()) {
             const auto it = slots.find(key);
             if (it == slots.end())
               Fail(path, line, fmt::format("player '{}' is not a client", key));
+            const std::string who = fmt::format("state_before_setup player '{}': ", key);
+            if (!pj.is_object()) Fail(path, line, who + "not an object");
             TracePlayer tp;
             tp.slot = it->second;
-            tp.pos = Pair(pj.at("pos"), path, line, "pos");
-            tp.vel = Pair(pj.at("vel"), path, line, "vel");
-            tp.body = pj.value("body", 0.0);
+            tp.pos = Pair(Field(pj, "pos"), path, line, who + "pos");
+            tp.vel = Pair(Field(pj, "vel"), path, line, who + "vel");
+            tp.body = Field(pj, "body") != nullptr ? Num(pj, "body", path, line, who) : 0.0;
             tr.before_setup_players.push_back(tp);
           }
         }
@@ -151,19 +276,27 @@ Trace LoadTrace(const std::string& path) {
         if (!have_initial) Fail(path, line, "'cycle' before 'initial'");
         TraceCycle c;
         c.line = line;
-        c.step = j.at("step").get<int>();
-        c.t = j.at("t").get<int>();
-        c.t_next = j.at("t_next").get<int>();
-        if (j.contains("trainer") && j["trainer"].is_array()) {
-          for (const json& t : j["trainer"]) {
+        c.step = Int(Need(j, "step", path, line), "step", 0, kMaxInt, path, line);
+        c.t = Int(Need(j, "t", path, line), "t", 0, kMaxInt, path, line);
+        c.t_next = Int(Need(j, "t_next", path, line), "t_next", 0, kMaxInt, path, line);
+        if (const json* trainer = Field(j, "trainer"); trainer != nullptr && trainer->is_array()) {
+          for (const json& t : *trainer) {
             c.trainer.push_back(t.is_object() ? t.at("cmd").get<std::string>()
                                               : t.get<std::string>());
           }
         }
         // the clients' commands in the order the driver sent them
         std::vector<std::string> order;
-        if (j.contains("command_order")) order = j["command_order"].get<std::vector<std::string>>();
-        const json& cmds = j.at("commands");
+        if (const json* o = Field(j, "command_order")) order = o->get<std::vector<std::string>>();
+        for (std::size_t i = 0; i < order.size(); ++i) {
+          if (std::find(order.begin(), order.begin() + static_cast<std::ptrdiff_t>(i), order[i]) !=
+              order.begin() + static_cast<std::ptrdiff_t>(i)) {
+            Fail(path, line,
+                 fmt::format("client '{}' is named twice in 'command_order'", order[i]));
+          }
+        }
+        const json& cmds = Need(j, "commands", path, line);
+        if (!cmds.is_object()) Fail(path, line, "'commands' is not an object");
         for (const auto& [key, list] : cmds.items()) {
           if (std::find(order.begin(), order.end(), key) == order.end()) order.push_back(key);
         }
@@ -171,11 +304,12 @@ Trace LoadTrace(const std::string& path) {
           const auto it = slots.find(key);
           if (it == slots.end())
             Fail(path, line, fmt::format("commands of unknown client '{}'", key));
-          if (!cmds.contains(key)) continue;
-          c.commands.emplace_back(it->second, cmds[key].get<std::vector<std::string>>());
+          const json* list = Field(cmds, key.c_str());
+          if (list == nullptr) continue;
+          c.commands.emplace_back(it->second, list->get<std::vector<std::string>>());
         }
         c.expected = ReadState(j, slots, path, line);
-        if (j.contains("referee")) c.referee = j["referee"].get<std::vector<std::string>>();
+        if (const json* r = Field(j, "referee")) c.referee = r->get<std::vector<std::string>>();
         tr.cycles.push_back(std::move(c));
       } else {
         Fail(path, line, fmt::format("unknown record kind '{}'", kind));
@@ -196,7 +330,8 @@ Params TraceParams(const Trace& trace) {
     for (const auto& [k, v] : trace.server_options) ApplyOption(k, v, trace.path, p, warnings);
     p.Validate();
   } catch (const std::exception& e) {
-    throw TraceError(fmt::format("{}: server options: {}", trace.path, e.what()));
+    throw TraceError(
+        fmt::format("{}:{}: server options: {}", trace.path, trace.header_line, e.what()));
   }
   return p;
 }
@@ -259,7 +394,7 @@ World TraceInitialWorld(const Params& params, const Trace& trace) {
     try {
       for (const std::string& t : trace.setup) ApplyTrainer(params, rep, trace, t);
     } catch (const ProtocolError& e) {
-      throw TraceError(fmt::format("{}: setup: {}", trace.path, e.what()));
+      throw TraceError(fmt::format("{}:{}: setup: {}", trace.path, trace.initial_line, e.what()));
     }
     Step(params, rep);
     replayed = true;

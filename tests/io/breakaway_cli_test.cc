@@ -82,7 +82,8 @@ TEST(BreakawayCli, SmallRunPrintsTheTableAndWritesTheFiles) {
   EXPECT_NE(lines[2].find("% ["), std::string::npos) << lines[2];
   EXPECT_NE(r.out.find("cycles/s"), std::string::npos) << r.out;
 
-  EXPECT_EQ(Files(dir), (std::vector<std::string>{"breakaway.csv", "breakaway.json"}));
+  EXPECT_EQ(Files(dir),
+            (std::vector<std::string>{"MANIFEST.json", "breakaway.csv", "breakaway.json"}));
   const json j = json::parse(ReadFile(dir / "breakaway.json"));
   ASSERT_EQ(j["cells"].size(), 2u);
   EXPECT_EQ(j["cells"][0]["striker"], "s1");
@@ -225,9 +226,11 @@ TEST(BreakawayCli, GameLogsPerPairing) {
       "--striker s1 'imbbop(margin=0.5,steal=4)' --goalie g1 --cycles 3000 --threads 2 --rcg " +
       dir.string() + " --rcg-cycles 500");
   ASSERT_EQ(r.rc, 0) << r.err;
-  const std::vector<std::string> names = Files(dir);
-  EXPECT_EQ(names,
-            (std::vector<std::string>{"imbbop_margin=0.5_steal=4_-vs-g1.rcg", "s1-vs-g1.rcg"}));
+  std::vector<std::string> names = Files(dir);
+  EXPECT_EQ(names, (std::vector<std::string>{"MANIFEST.json",
+                                             "imbbop_margin=0.5_steal=4_-vs-g1.rcg",
+                                             "s1-vs-g1.rcg"}));
+  names.erase(std::remove(names.begin(), names.end(), "MANIFEST.json"), names.end());
   for (const std::string& name : names) {
     const std::string log = ReadFile(dir / name);
     EXPECT_EQ(log.rfind("ULG6\n", 0), 0u) << name;

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+
 namespace imbbop::io {
 namespace {
 
@@ -59,6 +61,28 @@ TEST(ProtocolTest, TrainerRejectsWhatTheServerRejects) {
   EXPECT_THROW(ParseTrainerCommand("(move (player L 12) 0 0)"), ProtocolError);
   EXPECT_THROW(ParseTrainerCommand("(change_mode nosuch)"), ProtocolError);
   EXPECT_THROW(ParseTrainerCommand("(warp 1 2)"), ProtocolError);
+}
+
+TEST(ProtocolTest, DeepNestingIsAnErrorNotAStackOverflow) {
+  // tens of thousands of '(' used to recurse once per level until the stack overflowed
+  for (const std::string& deep : {std::string(100000, '('), std::string(100000, '(') + "dash",
+                                  "(dash " + std::string(70, '(') + std::string(70, ')') + ")"}) {
+    try {
+      ParsePlayerCommands(deep);
+      ADD_FAILURE() << "no error";
+    } catch (const ProtocolError& e) {
+      EXPECT_NE(std::string(e.what()).find("nested deeper than 64"), std::string::npos) << e.what();
+    }
+    EXPECT_THROW(ParseTrainerCommand(deep), ProtocolError);
+  }
+  // 64 levels are read (and then rejected for what they say, not for their depth)
+  const std::string ok = "(dash " + std::string(62, '(') + std::string(62, ')') + ")";
+  try {
+    ParsePlayerCommands(ok);
+    ADD_FAILURE() << "no error";
+  } catch (const ProtocolError& e) {
+    EXPECT_EQ(std::string(e.what()).find("nested"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

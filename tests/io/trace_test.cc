@@ -8,6 +8,11 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "../test_util.h"
 
 namespace imbbop::io {
 namespace {
@@ -101,6 +106,169 @@ TEST(TraceTest, CliBadInput) {
   EXPECT_EQ(RunImbbop("demo --profile nosuch"), 2);
   EXPECT_EQ(RunImbbop("demo --cycles 3"), 0);
   EXPECT_EQ(RunImbbop("--help"), 0);
+}
+
+// --- hostile traces (issue 8): each is one "FILE:LINE: what" error, exit 2, never a signal ---
+
+using nlohmann::json;
+
+// the first three records (header, initial, first cycle) of a real trace, as JSON
+std::vector<json> SmallTrace() {
+  std::ifstream in(kData + "/traces/dash_fwd100_30.jsonl");
+  std::vector<json> out;
+  for (std::string line; out.size() < 3 && std::getline(in, line);)
+    out.push_back(json::parse(line));
+  return out;
+}
+
+std::string Text(const std::vector<json>& records) {
+  std::string s;
+  for (const json& r : records) s += r.dump() + "\n";
+  return s;
+}
+
+// LoadTrace and Replay of text throw TraceError naming the file and line and containing what;
+// the program exits 2 with one error line
+void ExpectBadTrace(const std::string& name, const std::string& text, int line,
+                    const std::string& what) {
+  const std::string path = (test::Scratch() / name).string();
+  std::ofstream(path, std::ios::binary) << text;
+  try {
+    Replay(LoadTrace(path));
+    ADD_FAILURE() << name << ": no error";
+  } catch (const TraceError& e) {
+    const std::string msg = e.what();
+    EXPECT_EQ(msg.rfind(path + ":" + std::to_string(line) + ": ", 0), 0u) << name << ": " << msg;
+    EXPECT_NE(msg.find(what), std::string::npos) << name << ": " << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << name << ": " << msg;
+  }
+  const test::CliResult r = test::RunImbbop("conformance '" + path + "'");
+  EXPECT_EQ(r.rc, 2) << name << ": " << r.err;
+  EXPECT_EQ(test::Lines(r.err).size(), 1u) << name << ": " << r.err;
+  EXPECT_NE(r.err.find(path + ":" + std::to_string(line) + ": "), std::string::npos) << r.err;
+}
+
+TEST(TraceTest, SmallTraceReplays) {
+  const std::string path = (test::Scratch() / "small.jsonl").string();
+  std::ofstream(path) << Text(SmallTrace());
+  EXPECT_TRUE(Replay(LoadTrace(path)).passed());
+}
+
+TEST(TraceTest, DeeplyNestedCommandsAreErrorsNotStackOverflows) {
+  auto t = SmallTrace();
+  t[2]["commands"]["l1"] = {std::string(100000, '(')};
+  ExpectBadTrace("deep_cmd.jsonl", Text(t), 3, "nested deeper than");
+  t = SmallTrace();
+  t[2]["trainer"] = {std::string(100000, '(')};
+  ExpectBadTrace("deep_trainer.jsonl", Text(t), 3, "nested deeper than");
+  t = SmallTrace();
+  t[1]["setup"] = {{{"cmd", std::string(100000, '(')}}};
+  ExpectBadTrace("deep_setup.jsonl", Text(t), 2, "nested deeper than");
+}
+
+TEST(TraceTest, DeeplyNestedJsonIsAnErrorNotAStackOverflow) {
+  const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+  std::string header = SmallTrace()[0].dump();
+  header.insert(header.find("\"server_options\":{") + 18, "\"x\":" + deep + ",");
+  const auto t = SmallTrace();
+  ExpectBadTrace("deep_json.jsonl", header + "\n" + t[1].dump() + "\n" + t[2].dump() + "\n", 1,
+                 "nested deeper than");
+  std::string objects;
+  for (int i = 0; i < 100000; ++i) objects += "{\"a\":";
+  ExpectBadTrace("deep_json_cycle.jsonl",
+                 Text({t[0], t[1]}) + "{\"kind\": \"cycle\", \"x\": " + objects + "\n", 3,
+                 "nested deeper than");
+}
+
+TEST(TraceTest, PlayersWithoutPosOrVelAreErrors) {
+  for (const char* field : {"pos", "vel", "body", "stamina"}) {
+    auto t = SmallTrace();
+    t[2]["players"]["l1"].erase(field);
+    ExpectBadTrace(std::string("no_") + field + ".jsonl", Text(t), 3, field);
+  }
+  auto t = SmallTrace();
+  t[1]["players"]["l1"] = 5;
+  ExpectBadTrace("player_number.jsonl", Text(t), 2, "l1");
+  t = SmallTrace();
+  t[2]["players"]["l1"]["pos"] = {1.0, "x"};
+  ExpectBadTrace("pos_string.jsonl", Text(t), 3, "pos");
+  t = SmallTrace();
+  t[2]["ball"] = {1.0, 2.0, "x", 4.0};
+  ExpectBadTrace("ball_string.jsonl", Text(t), 3, "ball");
+  t = SmallTrace();
+  t[1]["state_before_setup"]["players"]["l1"].erase("vel");
+  ExpectBadTrace("setup_no_vel.jsonl", Text(t), 2, "vel");
+}
+
+TEST(TraceTest, IntegersOutOfRangeOrFractionalAreErrors) {
+  struct Case {
+    int record;
+    const char* key;
+    json value;
+  };
+  const Case cases[] = {
+      {2, "t", 1e300},
+      {2, "t", -1e300},
+      {2, "t_next", 1e300},
+      {2, "step", 1e300},
+      {2, "step", -5},
+      {2, "t", 4294967297},
+      {2, "t", 1.5},
+      {1, "t", 1e30},
+      {2, "t_next", "3"},
+      {2, "score", {1e300, 0}},
+      {2, "score", {0, 4294967296}},
+      {1, "score", {0.5, 0}},
+      {2, "score", {-1, 0}},
+  };
+  for (const Case& c : cases) {
+    auto t = SmallTrace();
+    t[c.record][c.key] = c.value;
+    ExpectBadTrace(std::string("int_") + c.key + "_" + c.value.dump() + ".jsonl", Text(t),
+                   c.record + 1, c.key);
+  }
+}
+
+TEST(TraceTest, BadClientsAreErrors) {
+  auto t = SmallTrace();
+  t[0]["clients"][0]["unum"] = 4294967297;  // wraps to 1 in a 32-bit int
+  ExpectBadTrace("unum_wrap.jsonl", Text(t), 1, "unum");
+  t = SmallTrace();
+  t[0]["clients"][0]["unum"] = 1.5;
+  ExpectBadTrace("unum_frac.jsonl", Text(t), 1, "unum");
+  t = SmallTrace();
+  t[0]["clients"].push_back(t[0]["clients"][0]);
+  ExpectBadTrace("dup_client.jsonl", Text(t), 1, "twice");
+  t = SmallTrace();
+  t[0]["clients"].push_back(t[0]["clients"][0]);
+  t[0]["clients"][1]["key"] = "l1b";  // the same player under another key
+  ExpectBadTrace("dup_slot.jsonl", Text(t), 1, "twice");
+  t = SmallTrace();
+  t[2]["command_order"] = {"l1", "l1"};
+  ExpectBadTrace("dup_order.jsonl", Text(t), 3, "twice");
+  t = SmallTrace();
+  ExpectBadTrace("two_headers.jsonl", Text({t[0], t[0], t[1], t[2]}), 2, "header");
+}
+
+TEST(TraceTest, NumberOverflowNamesFileAndLine) {
+  const auto t = SmallTrace();
+  std::string cycle = t[2].dump();
+  cycle.replace(cycle.find("\"t\":1,"), 6, "\"t\":1e400,");
+  ExpectBadTrace("overflow.jsonl", Text({t[0], t[1]}) + cycle + "\n", 3, "number");
+}
+
+TEST(TraceTest, ADirectoryIsNotATrace) {
+  const std::string dir = (test::Scratch() / "trace_dir.jsonl").string();
+  fs::create_directories(dir);
+  try {
+    LoadTrace(dir);
+    ADD_FAILURE() << "no error for a directory";
+  } catch (const TraceError& e) {
+    EXPECT_NE(std::string(e.what()).find("directory"), std::string::npos) << e.what();
+  }
+  const test::CliResult r = test::RunImbbop("conformance '" + dir + "'");
+  EXPECT_EQ(r.rc, 2);
+  EXPECT_NE(r.err.find("directory"), std::string::npos) << r.err;
 }
 
 }  // namespace

@@ -17,6 +17,7 @@
 #include <limits>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -30,12 +31,16 @@
 #include "commands.h"
 #include "imbbop/agent/strategy.h"
 #include "imbbop/experiment/breakaway.h"
+#include "imbbop/experiment/result_set.h"
 #include "imbbop/experiment/results.h"
 #include "imbbop/experiment/stats.h"
 #include "imbbop/experiment/trials.h"
+#include "imbbop/io/limits.h"
 #include "imbbop/io/rcg.h"
 #include "imbbop/io/server_conf.h"
 #include "imbbop/sim/params.h"
+#include "checks.h"
+#include "created_dirs.h"
 #include "sim_options.h"
 
 #ifndef IMBBOP_VERSION
@@ -48,7 +53,7 @@ namespace {
 namespace fs = std::filesystem;
 
 int DefaultThreads() {
-  return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  return std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, limits::kMaxThreads);
 }
 
 // the options as typed
@@ -169,66 +174,15 @@ std::vector<agent::StrategySpec> ParseList(const char* opt, const std::vector<st
   return specs;
 }
 
-// Directories created for the output, removed again (when still empty) if the run does not
-// get to write into them.
-class CreatedDirs {
- public:
-  CreatedDirs() = default;
-  CreatedDirs(const CreatedDirs&) = delete;
-  CreatedDirs& operator=(const CreatedDirs&) = delete;
-  ~CreatedDirs() {
-    if (keep_) return;
-    std::error_code ec;
-    for (auto it = dirs_.rbegin(); it != dirs_.rend(); ++it) fs::remove(*it, ec);
-  }
-  // creates dir and its missing parents; InputError naming opt if it cannot be written
-  void EnsureWritable(const char* opt, const std::string& dir) {
-    std::error_code ec;
-    // the missing ancestors, deepest first
-    std::vector<fs::path> missing;
-    for (fs::path p = fs::absolute(dir, ec); !p.empty() && !fs::exists(p, ec);
-         p = p.parent_path()) {
-      missing.push_back(p);
-      if (p == p.parent_path()) break;
-    }
-    fs::create_directories(dir, ec);
-    for (auto it = missing.rbegin(); it != missing.rend(); ++it) {
-      if (fs::is_directory(*it)) dirs_.push_back(*it);
-    }
-    if (ec) {
-      throw InputError(
-          fmt::format("{} {}: cannot create the directory: {}", opt, dir, ec.message()));
-    }
-    if (!fs::is_directory(dir, ec)) {
-      throw InputError(fmt::format("{} {}: not a directory", opt, dir));
-    }
-    // a probe file, so that a long run does not fail at its end
-    const std::string probe =
-        (fs::path(dir) / fmt::format(".imbbop-probe-{}", static_cast<long>(getpid()))).string();
-    std::FILE* f = std::fopen(probe.c_str(), "wb");
-    if (f == nullptr) {
-      throw InputError(
-          fmt::format("{} {}: cannot write in the directory: {}", opt, dir, std::strerror(errno)));
-    }
-    std::fclose(f);
-    fs::remove(probe, ec);
-  }
-  void Keep() { keep_ = true; }
-
- private:
-  std::vector<fs::path> dirs_;
-  bool keep_ = false;
-};
-
 Plan Validate(const BreakawayArgs& a) {
   Plan p;
   if (a.cycles <= 0) throw InputError("--cycles must be > 0");
   // a pairing's attempts are counted in int: at most one per cycle
-  if (a.cycles > std::numeric_limits<int>::max()) {
+  if (a.cycles > limits::kMaxCyclesPerPairing) {
     throw InputError(
-        fmt::format("--cycles must be <= {} per pairing", std::numeric_limits<int>::max()));
+        fmt::format("--cycles must be <= {} per pairing", limits::kMaxCyclesPerPairing));
   }
-  if (a.threads < 1) throw InputError("--threads must be >= 1");
+  if (const std::string e = CheckThreads(a.threads); !e.empty()) throw InputError(e);
   if (!(a.start_distance > 5.0 && a.start_distance <= 50.0)) {
     throw InputError(
         fmt::format("--start-distance {} must be in (5, 50] (m from the goal)", a.start_distance));
@@ -242,20 +196,28 @@ Plan Validate(const BreakawayArgs& a) {
     const std::string ext = fs::path(a.trials).extension().string();
     if (ext != ".csv" && ext != ".jsonl") {
       throw InputError(
-          fmt::format("--trials {}: the file name must end in .csv or .jsonl", a.trials));
+          fmt::format("--trials {}: the file name must end in .csv or .jsonl",
+                      io::Escaped(a.trials)));
     }
   }
 
-  std::uint64_t seed = 0;
-  const auto [end, ec] = std::from_chars(a.seed.data(), a.seed.data() + a.seed.size(), seed);
-  if (a.seed.empty() || ec != std::errc() || end != a.seed.data() + a.seed.size()) {
-    throw InputError(fmt::format("--seed '{}' must be a whole number in [0, {}]", a.seed,
-                                 std::numeric_limits<std::uint64_t>::max()));
+  const std::optional<std::uint64_t> parsed_seed = ParseDecimal<std::uint64_t>(a.seed);
+  if (!parsed_seed) {
+    throw InputError(fmt::format("--seed {}", NotAnInteger<std::uint64_t>(
+                                                  a.seed, 0, std::numeric_limits<std::uint64_t>::max())));
   }
+  const std::uint64_t seed = *parsed_seed;
 
   experiment::StudyConfig& c = p.config;
   c.strikers = ParseList("--striker", a.strikers, "striker");
   c.goalies = ParseList("--goalie", a.goalies, "goalie");
+  // the whole study's work: at most kMaxTotalCycles (each factor is bounded, so no overflow)
+  const std::int64_t pairings = static_cast<std::int64_t>(c.strikers.size() * c.goalies.size());
+  if (a.cycles > limits::kMaxTotalCycles / std::max<std::int64_t>(1, pairings)) {
+    throw InputError(fmt::format(
+        "--cycles {} x {} pairings is more than the limit of {} cycles in all", a.cycles,
+        pairings, limits::kMaxTotalCycles));
+  }
   SimParams sim = BuildParams(a.sim, a.sim.profiles.front());
   c.params = std::move(sim.params);
   p.warnings = std::move(sim.warnings);
@@ -350,19 +312,25 @@ std::int64_t RcgBudget(const Plan& p) {
       {c.cycles_per_pairing, std::max<std::int64_t>(1, c.setup.shard_cycles), p.rcg_cycles});
 }
 
+// the game log file names, one per cell: STRIKER-vs-GOALIE.rcg
+std::vector<std::string> RcgNames(const Plan& p) {
+  const experiment::StudyConfig& c = p.config;
+  const std::size_t ng = c.goalies.size();
+  std::vector<std::string> names(c.strikers.size() * ng);
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    names[i] =
+        FileWord(c.strikers[i / ng].Label()) + "-vs-" + FileWord(c.goalies[i % ng].Label()) + ".rcg";
+  }
+  return names;
+}
+
 // Re-runs each pairing's first shard (the seed RunStudy gives it) for RcgBudget cycles with
-// every cycle written to DIR/STRIKER-vs-GOALIE.rcg; the paths written.
-std::vector<std::string> WriteGameLogs(const Plan& p, bool progress) {
+// every cycle written to paths[cell] (staged files of the run's ResultSet).
+void WriteGameLogs(const Plan& p, const std::vector<std::string>& paths, bool progress) {
   const experiment::StudyConfig& c = p.config;
   const std::size_t ng = c.goalies.size();
   const std::size_t cells = c.strikers.size() * ng;
   const std::int64_t budget = RcgBudget(p);
-  std::vector<std::string> paths(cells);
-  for (std::size_t i = 0; i < cells; ++i) {
-    paths[i] = (fs::path(p.rcg) / (FileWord(c.strikers[i / ng].Label()) + "-vs-" +
-                                   FileWord(c.goalies[i % ng].Label()) + ".rcg"))
-                   .string();
-  }
   std::atomic<std::size_t> next{0};
   std::atomic<std::size_t> done{0};
   std::atomic<bool> failed{false};
@@ -389,10 +357,23 @@ std::vector<std::string> WriteGameLogs(const Plan& p, bool progress) {
   };
   const int threads = std::max(1, std::min(c.threads, static_cast<int>(cells)));
   std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(worker);
+  // a thread the system cannot create is done without: the logs do not depend on the count
+  for (int t = 1; t < threads; ++t) {
+    try {
+      pool.emplace_back(worker);
+    } catch (const std::system_error&) {
+      break;
+    }
+  }
+  std::thread main_worker;
   if (progress) {
+    try {
+      main_worker = std::thread(worker);
+    } catch (const std::system_error&) {
+    }
+  }
+  if (main_worker.joinable()) {
     ProgressLine line;
-    std::thread main_worker(worker);
     while (done.load() < cells && !failed.load()) {
       line.Show(fmt::format("breakaway: game logs {}/{}", done.load(), cells));
       std::this_thread::sleep_for(std::chrono::milliseconds(200));
@@ -405,14 +386,13 @@ std::vector<std::string> WriteGameLogs(const Plan& p, bool progress) {
     for (std::thread& t : pool) t.join();
   }
   if (error) {
-    // the logs already written stay; none is half-written (RcgWriter's .tmp is removed)
+    // nothing is published: the staged logs go with the ResultSet
     try {
       std::rethrow_exception(error);
     } catch (const std::exception& e) {
       throw InputError(fmt::format("--rcg: {}", e.what()));
     }
   }
-  return paths;
 }
 
 void RunBreakaway(const BreakawayArgs& a) {
@@ -427,6 +407,27 @@ void RunBreakaway(const BreakawayArgs& a) {
   if (!p.trials.empty()) {
     const fs::path parent = fs::path(p.trials).parent_path();
     created.EnsureWritable("--trials", parent.empty() ? "." : parent.string());
+  }
+  // every file of the run is staged, then all are published together with a manifest written
+  // last (experiment::ResultSet): a directory never mixes two runs' files under its manifest
+  experiment::ResultSet files(p.meta.command);
+  std::string json_stage, csv_stage, trials_stage;
+  std::vector<std::string> rcg_stage;
+  try {
+    if (!p.out.empty()) {
+      json_stage = files.Add(p.out, "breakaway.json");
+      csv_stage = files.Add(p.out, "breakaway.csv");
+    }
+    if (!p.trials.empty()) {
+      const fs::path parent = fs::path(p.trials).parent_path();
+      trials_stage = files.Add(parent.empty() ? "." : parent.string(),
+                               fs::path(p.trials).filename().string());
+    }
+    if (!p.rcg.empty()) {
+      for (const std::string& name : RcgNames(p)) rcg_stage.push_back(files.Add(p.rcg, name));
+    }
+  } catch (const std::exception& e) {
+    throw InputError(e.what());
   }
   created.Keep();
   for (const std::string& w : p.warnings) fmt::print(stderr, "imbbop: warning: {}\n", w);
@@ -462,11 +463,26 @@ void RunBreakaway(const BreakawayArgs& a) {
     json = (fs::path(p.out) / "breakaway.json").string();
     csv = (fs::path(p.out) / "breakaway.csv").string();
     try {
-      experiment::WriteFileAtomic(json, experiment::StudyJson(c, r, p.meta));
-      experiment::WriteFileAtomic(csv, experiment::StudyCsv(r));
+      experiment::WriteNewFile(json_stage, experiment::StudyJson(c, r, p.meta));
+      experiment::WriteNewFile(csv_stage, experiment::StudyCsv(r));
     } catch (const std::runtime_error& e) {
       throw InputError(fmt::format("--out: {}", e.what()));
     }
+  }
+  if (!p.trials.empty()) {
+    const bool jsonl = fs::path(p.trials).extension() == ".jsonl";
+    try {
+      experiment::WriteNewFile(trials_stage, jsonl ? experiment::TrialsJsonl(c, r.trials)
+                                                   : experiment::TrialsCsv(c, r.trials));
+    } catch (const std::runtime_error& e) {
+      throw InputError(fmt::format("--trials: {}", e.what()));
+    }
+  }
+  if (!p.rcg.empty()) WriteGameLogs(p, rcg_stage, tty);
+  try {
+    files.Commit();
+  } catch (const std::runtime_error& e) {
+    throw InputError(e.what());
   }
 
   PrintTable(c, r);
@@ -476,22 +492,12 @@ void RunBreakaway(const BreakawayArgs& a) {
              pairings == 1 ? "" : "s", simulated, r.seconds,
              r.seconds > 0.0 ? static_cast<double>(simulated) / r.seconds : 0.0);
   if (!p.out.empty()) fmt::print("wrote {} and {}\n", json, csv);
-  if (!p.trials.empty()) {
-    const bool jsonl = fs::path(p.trials).extension() == ".jsonl";
-    try {
-      experiment::WriteFileAtomic(p.trials, jsonl ? experiment::TrialsJsonl(c, r.trials)
-                                                  : experiment::TrialsCsv(c, r.trials));
-    } catch (const std::runtime_error& e) {
-      throw InputError(fmt::format("--trials: {}", e.what()));
-    }
-    fmt::print("wrote {} ({} trials)\n", p.trials, r.trials.size());
-  }
+  if (!p.trials.empty()) fmt::print("wrote {} ({} trials)\n", p.trials, r.trials.size());
   std::fflush(stdout);
 
   if (!p.rcg.empty()) {
-    const std::vector<std::string> logs = WriteGameLogs(p, tty);
-    fmt::print("wrote {} game log{} (the first {} cycles of each pairing) to {}\n", logs.size(),
-               logs.size() == 1 ? "" : "s", RcgBudget(p), p.rcg);
+    fmt::print("wrote {} game log{} (the first {} cycles of each pairing) to {}\n",
+               rcg_stage.size(), rcg_stage.size() == 1 ? "" : "s", RcgBudget(p), p.rcg);
     std::fflush(stdout);
   }
 }
@@ -523,39 +529,47 @@ void AddBreakaway(CLI::App& app) {
   AddSimOptions(*sub, a->sim);
   sub->add_option("--cycles", a->cycles, "Simulator cycles per pairing (the paper: 10000)")
       ->type_name("N")
+      ->transform(Integer<std::int64_t>())
       ->capture_default_str();
   sub->add_option("--seed", a->seed, "Random seed of the study")
       ->type_name("S")
       ->capture_default_str();
   sub->add_option("--threads", a->threads, "Worker threads (default: the hardware's)")
-      ->type_name("T");
+      ->type_name("T")
+      ->transform(Integer<int>());
   sub->add_option("--start-distance", a->start_distance,
                   "m from the goal where each trial starts, in (5, 50]")
       ->type_name("M")
       ->capture_default_str();
   sub->add_option("--trial-limit", a->trial_limit, "Cycles after which a trial is a timeout")
       ->type_name("N")
+      ->transform(Integer<int>())
       ->capture_default_str();
   sub->add_option("--reset-cycles", a->reset_cycles,
                   "Cycles of pause between two trials, as a trainer resetting the field takes "
                   "(default: " + std::to_string(experiment::TrialSetup{}.reset_cycles) + ")")
-      ->type_name("N");
+      ->type_name("N")
+      ->transform(Integer<int>());
   sub->add_option("--trials", a->trials,
                   "Write one row per trial (pairing, seed, start, outcome, cause, the model's "
                   "shot-margin, cycles-to-steal and shot speed at the decision, the speed "
                   "kicked, ...) to FILE.csv or FILE.jsonl")
-      ->type_name("FILE");
+      ->type_name("FILE")
+      ->check(NonEmpty());
   sub->add_flag("--list", a->list,
                 "List the strategies, their parameters and the aliases, and exit");
-  sub->add_option("--out", a->out, "Write DIR/breakaway.json and DIR/breakaway.csv")
-      ->type_name("DIR");
+  sub->add_option("--out", a->out, "Write DIR/breakaway.json and DIR/breakaway.csv (and DIR/MANIFEST.json, last)")
+      ->type_name("DIR")
+      ->check(NonEmpty());
   CLI::Option* rcg =
       sub->add_option("--rcg", a->rcg,
                       "Write game logs (rcssserver .rcg) DIR/STRIKER-vs-GOALIE.rcg of "
                       "each pairing's first cycles")
-          ->type_name("DIR");
+          ->type_name("DIR")
+          ->check(NonEmpty());
   sub->add_option("--rcg-cycles", a->rcg_cycles, "At most this many cycles per game log")
       ->type_name("N")
+      ->transform(Integer<std::int64_t>())
       ->capture_default_str()
       ->needs(rcg);
   sub->callback([a] { RunBreakaway(*a); });

@@ -4,6 +4,7 @@
 #include "commands.h"
 #include "imbbop/sim/params.h"
 #include "imbbop/sim/step.h"
+#include "checks.h"
 #include "sim_options.h"
 
 namespace imbbop::cli {
@@ -20,9 +21,11 @@ void AddDemo(CLI::App& app) {
   auto noise = std::make_shared<bool>(false);
   AddSimOptions(*cmd, *sim);
   cmd->add_option("--cycles", *cycles, "cycles to simulate")
-      ->check(CLI::Range(1, 100000))
+      ->transform(Integer<int>(1, 100000))
       ->capture_default_str();
-  cmd->add_option("--seed", *seed, "random seed (noise)")->capture_default_str();
+  cmd->add_option("--seed", *seed, "random seed (noise)")
+      ->transform(Integer<std::uint64_t>())
+      ->capture_default_str();
   cmd->add_flag("--noise", *noise, "keep the profile's noise on (default: noise off)");
   cmd->callback([sim, cycles, seed, noise] {
     const SimParams sp = BuildParams(*sim, sim->profiles.front());

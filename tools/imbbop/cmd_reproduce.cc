@@ -14,13 +14,17 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.h"
+#include "checks.h"
+#include "created_dirs.h"
 #include "figure2_py.h"
 #include "imbbop/agent/strategy.h"
 #include "imbbop/experiment/breakaway.h"
 #include "imbbop/experiment/findings.h"
 #include "imbbop/experiment/report.h"
+#include "imbbop/experiment/result_set.h"
 #include "imbbop/experiment/results.h"
 #include "imbbop/experiment/stats.h"
+#include "imbbop/io/limits.h"
 #include "python.h"
 #include "sim_options.h"
 
@@ -80,30 +84,74 @@ void AddReproduce(CLI::App& app) {
   auto seed = std::make_shared<std::uint64_t>(1);
   auto cycles = std::make_shared<std::int64_t>(10000);
   auto scale = std::make_shared<std::int64_t>(100);
-  auto threads = std::make_shared<int>(std::max(1u, std::thread::hardware_concurrency()));
+  auto threads = std::make_shared<int>(
+      std::clamp(static_cast<int>(std::thread::hardware_concurrency()), 1, limits::kMaxThreads));
   auto sim = std::make_shared<SimOptions>();
   sim->profiles = {"era1999", "rcss19"};
   const std::vector<std::string>* const profiles = &sim->profiles;
   auto sweep = std::make_shared<bool>(true);
-  cmd->add_option("--out", *out_dir, "directory for the results")->capture_default_str();
-  cmd->add_option("--seed", *seed, "random seed of the whole reproduction")->capture_default_str();
+  cmd->add_option("--out", *out_dir, "directory for the results")
+      ->check(NonEmpty())
+      ->capture_default_str();
+  cmd->add_option("--seed", *seed, "random seed of the whole reproduction")
+      ->transform(Integer<std::uint64_t>())
+      ->capture_default_str();
   cmd->add_option("--cycles", *cycles, "the paper's budget: cycles per pairing")
+      ->transform(Integer<std::int64_t>())
       ->capture_default_str();
   cmd->add_option("--scale", *scale, "the large study runs this many times --cycles (>= 1)")
+      ->transform(Integer<std::int64_t>())
       ->capture_default_str();
   cmd->add_option("--threads", *threads, "worker threads (results do not depend on it)")
+      ->transform(Integer<int>())
       ->capture_default_str();
   AddSimOptions(*cmd, *sim, /*several=*/true);
   cmd->add_flag("!--no-sweep", *sweep, "skip both sweeps (distance thresholds, margin x steal)");
   auto sweep_cycles = std::make_shared<std::int64_t>(100000);
   cmd->add_option("--sweep-cycles", *sweep_cycles,
                   "cycles per pairing of the margin x steal sweep (42 strikers x 3 goalies)")
+      ->transform(Integer<std::int64_t>())
       ->capture_default_str();
   cmd->callback([=] {
     if (*cycles <= 0) throw InputError("--cycles must be > 0");
     if (*scale < 1) throw InputError("--scale must be >= 1");
-    if (*threads < 1) throw InputError("--threads must be >= 1");
+    if (const std::string e = CheckThreads(*threads); !e.empty()) throw InputError(e);
     if (*sweep_cycles <= 0) throw InputError("--sweep-cycles must be > 0");
+    // budgets: each study's per pairing within kMaxCyclesPerPairing (checked before the
+    // product is formed, so it cannot overflow), the whole run's within kMaxTotalCycles
+    constexpr std::int64_t kMaxPairing = limits::kMaxCyclesPerPairing;
+    if (*cycles > kMaxPairing) {
+      throw InputError(fmt::format("--cycles must be <= {} per pairing", kMaxPairing));
+    }
+    if (*scale > kMaxPairing / *cycles) {
+      throw InputError(fmt::format("--cycles {} x --scale {} must be <= {} cycles per pairing",
+                                   *cycles, *scale, kMaxPairing));
+    }
+    if (*sweep_cycles > kMaxPairing) {
+      throw InputError(fmt::format("--sweep-cycles must be <= {} per pairing", kMaxPairing));
+    }
+    {
+      // 15 pairings per study (s1..s5 x g1..g3) at each budget of each profile, then the sweeps:
+      // 7 distance strikers x 3 goalies at the large budget, 42 x 3 at --sweep-cycles
+      const std::int64_t n = static_cast<std::int64_t>(profiles->size());
+      const std::int64_t large = *scale > 1 ? *cycles * *scale : 0;
+      const std::int64_t total = n * 15 * (*cycles + large) +
+                                 (*sweep ? 21 * std::max(*cycles, large) + 126 * *sweep_cycles : 0);
+      if (n > 1000 || total > limits::kMaxTotalCycles) {
+        throw InputError(fmt::format(
+            "the run would simulate more than the limit of {} cycles in all (lower --cycles, "
+            "--scale or --sweep-cycles)",
+            limits::kMaxTotalCycles));
+      }
+    }
+    for (std::size_t i = 0; i < profiles->size(); ++i) {
+      for (std::size_t k = 0; k < i; ++k) {
+        if ((*profiles)[k] == (*profiles)[i]) {
+          throw InputError(
+              fmt::format("--profile: '{}' is given twice", io::Escaped((*profiles)[i])));
+        }
+      }
+    }
     // --conf and --set apply over each profile
     std::vector<Params> params;
     std::vector<std::string> applied;  // what made each, e.g. "era1999 + set ball_decay=0.9"
@@ -119,16 +167,10 @@ void AddReproduce(CLI::App& app) {
       }
     }
     if (params.empty()) throw InputError("--profile: give at least one profile");
-    // the output directory must be writable before hours of simulation
-    std::error_code ec;
-    fs::create_directories(*out_dir, ec);
-    const std::string probe = (fs::path(*out_dir) / ".imbbop-probe").string();
-    try {
-      experiment::WriteFileAtomic(probe, "probe");
-      fs::remove(probe, ec);
-    } catch (const std::exception&) {
-      throw InputError(fmt::format("--out '{}' is not a writable directory", *out_dir));
-    }
+    // the output directory must be writable before hours of simulation; the directories made
+    // for it are removed again (when empty) if the run fails before writing its results
+    CreatedDirs created;
+    created.EnsureWritable("--out", *out_dir);
     const bool tty = ::isatty(2) != 0;
     const std::string command = fmt::format(
         "imbbop reproduce --out {} --seed {} --cycles {} "
@@ -215,7 +257,9 @@ void AddReproduce(CLI::App& app) {
     if (ms) in.margin_steal_sweep = experiment::ReportStudy{ms->profile, ms->config, ms->result};
     experiment::Report rep = experiment::BuildReport(in);
 
-    // reproduce.json and the CSVs
+    // reproduce.json and the CSVs, staged: every file of the run is published together by
+    // Commit, DIR/MANIFEST.json last (experiment::ResultSet)
+    experiment::ResultSet files(command);
     const auto write_json = [&] {
       nlohmann::ordered_json j;
       j["imbbop_version"] = IMBBOP_VERSION;
@@ -241,31 +285,38 @@ void AddReproduce(CLI::App& app) {
         j["margin_steal_sweep"]["grids"] =
             nlohmann::ordered_json::parse(experiment::GridsJson(ms->config, ms->result, rep.grids));
       }
-      experiment::WriteFileAtomic((dir / "reproduce.json").string(), j.dump(1) + "\n");
+      return files.Write(dir.string(), "reproduce.json", j.dump(1) + "\n");
     };
+    std::string json_stage, figure_stage, report_stage;
     try {
-      write_json();
+      json_stage = write_json();
       for (const Study& s : studies) {
-        experiment::WriteFileAtomic((dir / (s.name + ".csv")).string(),
-                                    experiment::StudyCsv(s.result));
+        files.Write(dir.string(), s.name + ".csv", experiment::StudyCsv(s.result));
       }
       for (const std::optional<Study>* s : {&sw, &ms}) {
         if (!*s) continue;
-        experiment::WriteFileAtomic((dir / ((*s)->name + ".csv")).string(),
-                                    experiment::StudyCsv((*s)->result));
+        files.Write(dir.string(), (*s)->name + ".csv", experiment::StudyCsv((*s)->result));
       }
+      // registered even if not drawn: a previous run's figure is then removed, not kept
+      figure_stage = files.Add(dir.string(), "figure2.png");
+      report_stage = files.Add(dir.string(), "report.md");
     } catch (const std::exception& e) {
       throw InputError(e.what());
     }
+    created.Keep();
     // the figure (drawn from reproduce.json), then report.md, which says whether it was drawn
     std::string py_error;
-    in.figure = RunPython(kFigure2Script,
-                          {(dir / "reproduce.json").string(), (dir / "figure2.png").string()}, "",
-                          &py_error);
+    in.figure = RunPython(kFigure2Script, {json_stage, figure_stage}, "", &py_error) &&
+                fs::is_regular_file(figure_stage);
+    if (!in.figure) {
+      std::error_code rm;
+      fs::remove(figure_stage, rm);  // a half-drawn figure is not published
+    }
     in.figure_error = py_error;
     rep = experiment::BuildReport(in);
     try {
-      experiment::WriteFileAtomic((dir / "report.md").string(), rep.markdown);
+      experiment::WriteNewFile(report_stage, rep.markdown);
+      files.Commit();  // every file above, then DIR/MANIFEST.json
     } catch (const std::exception& e) {
       throw InputError(e.what());
     }

@@ -28,6 +28,7 @@
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
 
+#include "checks.h"
 #include "commands.h"
 #include "imbbop/geom/vec2.h"
 #include "imbbop/model/ball.h"
@@ -127,19 +128,20 @@ Vec2 ParsePosition(std::string_view opt, const std::string& text) {
   const std::size_t comma = text.find(',');
   const auto bad = [&] {
     return InputError(
-        fmt::format("{} '{}': expected X,Y in metres, e.g. {} 40,-3", opt, text, opt));
+        fmt::format("{} '{}': expected X,Y in metres, e.g. {} 40,-3", opt, io::Escaped(text), opt));
   };
   if (comma == std::string::npos || text.find(',', comma + 1) != std::string::npos) throw bad();
   const auto x = ParseNumber(std::string_view(text).substr(0, comma));
   const auto y = ParseNumber(std::string_view(text).substr(comma + 1));
   if (!x || !y) throw bad();
   if (!std::isfinite(*x) || !std::isfinite(*y)) {
-    throw InputError(fmt::format("{} '{}': coordinates must be finite numbers", opt, text));
+    throw InputError(
+        fmt::format("{} '{}': coordinates must be finite numbers", opt, io::Escaped(text)));
   }
   if (std::fabs(*x) > kMaxX || std::fabs(*y) > kMaxY) {
     throw InputError(fmt::format(
         "{} '{}' is off the field: need |x| <= {} and |y| <= {} (the pitch plus its {} m margin)",
-        opt, text, kMaxX, kMaxY, Params::kPitchMargin));
+        opt, io::Escaped(text), kMaxX, kMaxY, Params::kPitchMargin));
   }
   return {*x, *y};
 }
@@ -165,14 +167,15 @@ Situation Validate(const ShotArgs& a) {
   } else if (a.rule == "first") {
     s.options.rule = model::BlockingRule::kFirstReachable;
   } else {
-    throw InputError(fmt::format("--rule '{}': expected closest or first", a.rule));
+    throw InputError(fmt::format("--rule '{}': expected closest or first", io::Escaped(a.rule)));
   }
   if (a.bound == "speed") {
     s.options.bound = model::Bound::kSpeed;
   } else if (a.bound == "dynamics") {
     s.options.bound = model::Bound::kDynamics;
   } else {
-    throw InputError(fmt::format("--bound '{}': expected speed or dynamics", a.bound));
+    throw InputError(
+        fmt::format("--bound '{}': expected speed or dynamics", io::Escaped(a.bound)));
   }
   if (a.attack == "left") {
     s.options.attacking = Side::kLeft;
@@ -180,7 +183,8 @@ Situation Validate(const ShotArgs& a) {
     s.options.attacking = Side::kRight;
   } else {
     throw InputError(fmt::format(
-        "--attack '{}': expected left (the left team, shooting at x = +52.5) or right", a.attack));
+        "--attack '{}': expected left (the left team, shooting at x = +52.5) or right",
+        io::Escaped(a.attack)));
   }
   s.rule_name = a.rule;
   s.bound_name = a.bound;
@@ -211,7 +215,8 @@ Situation Validate(const ShotArgs& a) {
     const std::string ext = Extension(a.picture);
     if (ext != "svg" && ext != "png") {
       throw InputError(
-          fmt::format("--picture '{}': the file name must end in .svg or .png", a.picture));
+          fmt::format("--picture '{}': the file name must end in .svg or .png",
+                      io::Escaped(a.picture)));
     }
   }
 
@@ -926,9 +931,11 @@ void AddShot(CLI::App& app) {
   a->kicks_opt = sub->add_option("--kicks", a->kicks,
                                  "Cycles the holder's kick takes; default: the ideal shot's, or "
                                  "1 with --speed")
-                     ->type_name("N");
+                     ->type_name("N")
+                     ->transform(Integer<int>());
   sub->add_option("--unseen", a->unseen, "Cycles since the goalie was seen")
       ->type_name("N")
+      ->transform(Integer<int>())
       ->capture_default_str();
   a->body_opt = sub->add_option("--goalie-body", a->goalie_body,
                                 "Goalie body direction (deg), for --bound dynamics; default: "

@@ -6,8 +6,11 @@
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
-#include <filesystem>
+#include <exception>
 #include <fstream>
+#include <memory>
+
+#include "imbbop/experiment/result_set.h"
 
 namespace imbbop::cli {
 namespace {
@@ -43,21 +46,24 @@ std::string LastLine(const std::string& path) {
 
 bool RunPython(std::string_view script, const std::vector<std::string>& args,
                std::string_view input, std::string* error) {
-  namespace fs = std::filesystem;
-  std::string name("imbbop-py-");
-  name.append(std::to_string(::getpid()));
-  const fs::path dir = fs::temp_directory_path() / name;
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  const fs::path py = dir / "script.py";
-  const fs::path err = dir / "stderr.txt";
-  {
-    std::ofstream out(py);
-    out << script;
-    if (!out) {
-      *error = "cannot write a temporary script in " + dir.string();
-      return false;
-    }
+  // a private directory (mkdtemp, mode 0700) that nobody else can enter or plant links in;
+  // removed on every path out of here
+  std::unique_ptr<experiment::PrivateTempDir> tmp;
+  try {
+    tmp = std::make_unique<experiment::PrivateTempDir>("imbbop-py-");
+  } catch (const std::exception& e) {
+    *error = e.what();
+    return false;
+  }
+  const std::string dir = tmp->path();
+  const std::string py = dir + "/script.py";
+  const std::string err = dir + "/stderr.txt";
+  try {
+    experiment::WriteNewFile(py, script);  // O_CREAT|O_EXCL|O_NOFOLLOW
+    experiment::WriteNewFile(err, "");
+  } catch (const std::exception& e) {
+    *error = std::string("cannot write a temporary script: ") + e.what();
+    return false;
   }
   std::vector<std::string> pythons;
   if (const char* env = std::getenv("IMBBOP_PYTHON"); env != nullptr && *env != '\0') {
@@ -73,13 +79,13 @@ bool RunPython(std::string_view script, const std::vector<std::string>& args,
     tried.append(interp);
     std::string cmd = Quote(interp);
     cmd.push_back(' ');
-    cmd.append(Quote(py.string()));
+    cmd.append(Quote(py));
     for (const std::string& a : args) {
       cmd.push_back(' ');
       cmd.append(Quote(a));
     }
     cmd.append(" >/dev/null 2>");
-    cmd.append(Quote(err.string()));
+    cmd.append(Quote(err));
     std::fflush(stdout);
     FILE* pipe = ::popen(cmd.c_str(), "w");
     if (pipe == nullptr) continue;
@@ -101,10 +107,9 @@ bool RunPython(std::string_view script, const std::vector<std::string>& args,
     }
     why = interp;
     why.append(" failed: ");
-    why.append(LastLine(err.string()));
+    why.append(LastLine(err));
     break;
   }
-  fs::remove_all(dir, ec);
   if (!ok) {
     *error = why.empty() ? "no python3 was found (tried " + tried + ")" : why;
   }

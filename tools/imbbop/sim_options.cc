@@ -10,6 +10,7 @@
 #include <fmt/ranges.h>
 
 #include "commands.h"
+#include "imbbop/io/escape.h"
 #include "imbbop/io/server_conf.h"
 
 namespace imbbop::cli {
@@ -66,7 +67,8 @@ SimParams BuildParams(const SimOptions& opt, const std::string& profile) {
   for (const std::string& set : opt.sets) {
     const std::size_t eq = set.find('=');
     if (eq == std::string::npos || eq == 0) {
-      throw InputError(fmt::format("--set '{}': expected KEY=VALUE, e.g. ball_decay=0.9", set));
+      throw InputError(
+          fmt::format("--set '{}': expected KEY=VALUE, e.g. ball_decay=0.9", io::Escaped(set)));
     }
     std::string key = set.substr(0, eq);
     key.erase(0, key.find_first_not_of(" \t"));
@@ -74,13 +76,15 @@ SimParams BuildParams(const SimOptions& opt, const std::string& profile) {
     if (key.find("::") == std::string::npos) key = "server::" + key;
     std::vector<std::string> unknown;
     try {
-      io::ApplyOption(key, set.substr(eq + 1), fmt::format("--set {}", set), out.params, unknown);
+      io::ApplyOption(key, set.substr(eq + 1), fmt::format("--set {}", io::Escaped(set)),
+                      out.params, unknown);
     } catch (const io::ConfError& e) {
       throw InputError(e.what());
     }
     if (!unknown.empty()) {
       throw InputError(fmt::format(
-          "--set {}: unknown key '{}' (imbbop params lists the simulator's keys)", set, key));
+          "--set {}: unknown key '{}' (imbbop params lists the simulator's keys)",
+          io::Escaped(set), io::Escaped(key)));
     }
     out.description += " + set " + set;
   }
@@ -89,7 +93,8 @@ SimParams BuildParams(const SimOptions& opt, const std::string& profile) {
     out.params.Validate();
   } catch (const std::invalid_argument& e) {
     throw InputError(
-        fmt::format("{}: {}", opt.sets.empty() ? "--conf " + opt.conf : "--set", e.what()));
+        fmt::format("{}: {}", opt.sets.empty() ? "--conf " + io::Escaped(opt.conf) : "--set",
+                    e.what()));
   }
   for (std::string& w : io::UnsimulatedWarnings(out.params, base)) {
     out.warnings.push_back(std::move(w));

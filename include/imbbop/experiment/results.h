@@ -96,8 +96,9 @@ std::string CellText(const PairingResult& cell);
 // The study as an aligned text table, strikers down, goalies across, one CellText per cell.
 std::string StudyTable(const StudyConfig& config, const StudyResult& result);
 
-// Writes text to path through path + ".tmp" and a rename; throws std::runtime_error naming the
-// path if it cannot (the temporary file is removed).
+// Writes text to path through a temporary file of its own (path.RANDOM.tmp, made with O_EXCL,
+// never through a link) and a rename; throws std::runtime_error naming the path if it cannot
+// (the temporary file is removed). For a set of files published together see ResultSet.
 void WriteFileAtomic(const std::string& path, std::string_view text);
 
 }  // namespace imbbop::experiment

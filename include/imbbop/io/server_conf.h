@@ -21,7 +21,9 @@ class ConfError : public std::runtime_error {
 // Comments (#, //, /* */) and blank lines are skipped. Keys rcssserver knows but the simulator
 // does not use go to params.other; unknown keys are appended to warnings as "FILE:LINE: ...".
 // Throws ConfError on a malformed line, a non-numeric value for a numeric key, or a value that
-// breaks its check (e.g. a negative decay or a zero speed max).
+// breaks its check (e.g. a negative decay or a zero speed max), or a kept value that could not
+// be written back (a control character other than tab, or both ' and " outside one quoted
+// string).
 void ApplyConfText(std::string_view text, std::string_view source, Params& params,
                    std::vector<std::string>& warnings);
 
@@ -29,7 +31,7 @@ void ApplyConfText(std::string_view text, std::string_view source, Params& param
 void ApplyConfFile(const std::string& path, Params& params, std::vector<std::string>& warnings);
 
 // Applies one `server::key` / `player::key` option given as name and value text, as a trace
-// header or a command line gives them (e.g. "server::ball_speed_max", "2.7").
+// header or a command line gives them (e.g. "server::ball_speed_max", "2.7"); the same checks.
 void ApplyOption(std::string_view key, std::string_view value, std::string_view source,
                  Params& params, std::vector<std::string>& warnings);
 
@@ -43,7 +45,9 @@ std::vector<std::string> UnsimulatedWarnings(const Params& params, const Params&
                                              std::size_t max_named = 10);
 
 // params in server.conf syntax, one "# server::name (unit, meaning)" comment and one
-// "server::name = value" line per parameter, then the kept other keys.
+// "server::name = value" line per parameter, then the kept other keys (a value quoted when it
+// would not read back as one token: in ' unless it holds one, else in "). ApplyConfText of the
+// text gives back the same values.
 std::string FormatServerConf(const Params& params);
 
 }  // namespace imbbop::io

@@ -5,6 +5,7 @@
 #include <array>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -63,6 +64,8 @@ struct TraceCycle {
 // A whole trace.
 struct Trace {
   std::string path;
+  int header_line = 0;   // line of the header record (server options are named by it)
+  int initial_line = 0;  // line of the initial record (the setup commands are named by it)
   std::string scenario, description;
   std::vector<std::pair<std::string, std::string>> server_options;
   std::vector<TraceClient> clients;
@@ -78,6 +81,11 @@ struct Trace {
 // Reads a JSON Lines trace; throws TraceError for a file that is missing, not JSON Lines, or
 // lacks what a replay needs.
 Trace LoadTrace(const std::string& path);
+
+// The trace in contents (the text of a file, named path in messages), as LoadTrace reads it:
+// at most limits::kMaxJsonDepth levels of JSON nesting, every number checked for type and
+// range. Throws TraceError ("PATH:LINE: problem").
+Trace ParseTrace(std::string_view contents, const std::string& path);
 
 // rcss19 defaults plus the trace's server options; throws TraceError for a bad option.
 Params TraceParams(const Trace& trace);
