@@ -309,6 +309,34 @@ TrialRecord ReplayTrial(const Params& params, const agent::StrategySpec& striker
   return rec;
 }
 
+void RunWorkers(int threads, const std::function<void()>& worker,
+                const std::function<bool()>& report) {
+  std::vector<std::thread> pool;
+  // a thread the system cannot create is done without: the work does not depend on the count
+  for (int t = 1; t < threads; ++t) {
+    try {
+      pool.emplace_back(worker);
+    } catch (const std::system_error&) {
+      break;
+    }
+  }
+  std::thread reported;
+  if (report) {
+    try {
+      reported = std::thread(worker);
+    } catch (const std::system_error&) {
+    }
+  }
+  if (reported.joinable()) {
+    // the calling thread reports while the others work, then joins them
+    while (report()) std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    reported.join();
+  } else {
+    worker();
+  }
+  for (std::thread& t : pool) t.join();
+}
+
 std::uint64_t ShardSeed(std::uint64_t study_seed, std::size_t cell, std::uint64_t shard) {
   Rng r = Rng::ForStream(study_seed, (static_cast<std::uint64_t>(cell) << 32) | shard);
   return r.Next();
@@ -358,36 +386,16 @@ StudyResult RunStudy(const StudyConfig& cfg) {
     }
   };
   const int threads = std::max(1, std::min<int>(cfg.threads, static_cast<int>(work.size())));
-  std::vector<std::thread> pool;
-  // a thread the system cannot create is done without: the results do not depend on the count
-  for (int t = 1; t < threads; ++t) {
-    try {
-      pool.emplace_back(worker);
-    } catch (const std::system_error&) {
-      break;
-    }
-  }
-  std::thread main_worker;
+  std::function<bool()> report;
   if (cfg.progress) {
-    try {
-      main_worker = std::thread(worker);
-    } catch (const std::system_error&) {
-    }
-  }
-  if (main_worker.joinable()) {
-    // the calling thread reports progress while the others work, then joins them
-    while (done.load() < total && next.load() <= work.size()) {
+    report = [&] {
+      if (done.load() >= total) return false;
       cfg.progress(done.load(), total);
-      if (done.load() >= total) break;
-      std::this_thread::sleep_for(std::chrono::milliseconds(200));
-      if (next.load() >= work.size() && done.load() >= total) break;
-    }
-    main_worker.join();
-  } else {
-    worker();
+      return true;
+    };
   }
+  RunWorkers(threads, worker, report);
   if (cfg.progress) cfg.progress(total, total);
-  for (std::thread& t : pool) t.join();
 
   StudyResult out;
   out.cells.resize(cells);

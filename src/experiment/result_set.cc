@@ -19,8 +19,12 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "imbbop/io/fd.h"
+
 namespace imbbop::experiment {
 namespace {
+
+using io::Fd;
 
 namespace fs = std::filesystem;
 
@@ -35,21 +39,6 @@ std::runtime_error Error(std::string_view what, const std::string& path, int err
 bool Exists(const std::string& path, struct stat* st) {
   return ::lstat(path.c_str(), st) == 0;
 }
-
-// A file descriptor closed on destruction.
-class Fd {
- public:
-  explicit Fd(int fd = -1) : fd_(fd) {}
-  Fd(const Fd&) = delete;
-  Fd& operator=(const Fd&) = delete;
-  ~Fd() {
-    if (fd_ >= 0) ::close(fd_);
-  }
-  int get() const { return fd_; }
-
- private:
-  int fd_;
-};
 
 // an open directory (O_NOFOLLOW: a link is not entered), locked exclusively; throws naming it
 int OpenLocked(const std::string& dir, bool wait) {

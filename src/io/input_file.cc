@@ -11,24 +11,10 @@
 #include <fmt/core.h>
 
 #include "imbbop/io/escape.h"
+#include "imbbop/io/fd.h"
 
 namespace imbbop::io {
 namespace {
-
-// Closes a file descriptor when it goes out of scope.
-class Fd {
- public:
-  explicit Fd(int fd) : fd_(fd) {}
-  Fd(const Fd&) = delete;
-  Fd& operator=(const Fd&) = delete;
-  ~Fd() {
-    if (fd_ >= 0) ::close(fd_);
-  }
-  int get() const { return fd_; }
-
- private:
-  int fd_;
-};
 
 [[noreturn]] void Fail(const std::string& path, const std::string& why) {
   throw InputFileError(fmt::format("cannot read {}: {}", Escaped(path), why));

@@ -356,35 +356,17 @@ void WriteGameLogs(const Plan& p, const std::vector<std::string>& paths, bool pr
     }
   };
   const int threads = std::max(1, std::min(c.threads, static_cast<int>(cells)));
-  std::vector<std::thread> pool;
-  // a thread the system cannot create is done without: the logs do not depend on the count
-  for (int t = 1; t < threads; ++t) {
-    try {
-      pool.emplace_back(worker);
-    } catch (const std::system_error&) {
-      break;
-    }
-  }
-  std::thread main_worker;
+  ProgressLine line;
+  std::function<bool()> report;
   if (progress) {
-    try {
-      main_worker = std::thread(worker);
-    } catch (const std::system_error&) {
-    }
-  }
-  if (main_worker.joinable()) {
-    ProgressLine line;
-    while (done.load() < cells && !failed.load()) {
+    report = [&] {
+      if (done.load() >= cells || failed.load()) return false;
       line.Show(fmt::format("breakaway: game logs {}/{}", done.load(), cells));
-      std::this_thread::sleep_for(std::chrono::milliseconds(200));
-    }
-    main_worker.join();
-    for (std::thread& t : pool) t.join();
-    line.Clear();
-  } else {
-    worker();
-    for (std::thread& t : pool) t.join();
+      return true;
+    };
   }
+  experiment::RunWorkers(threads, worker, report);
+  line.Clear();
   if (error) {
     // nothing is published: the staged logs go with the ResultSet
     try {

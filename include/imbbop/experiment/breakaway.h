@@ -185,6 +185,12 @@ struct StudyResult {
 // each of its shards has a seed derived from (seed, striker, goalie, shard) by ShardSeed.
 StudyResult RunStudy(const StudyConfig& config);
 
+// Runs worker on threads threads, the calling thread among them, and returns when all are done;
+// with report, the calling thread instead calls report every 200 ms until it returns false. A
+// thread the system cannot create is done without (the workers share the work).
+void RunWorkers(int threads, const std::function<void()>& worker,
+                const std::function<bool()>& report = {});
+
 // The seed RunStudy gives shard k (the pairing's cycles from k * shard_cycles on) of cell
 // (row-major: striker * goalies + goalie) in a study seeded study_seed: RunPairing from it with
 // the shard's budget replays the shard, and with a smaller budget the shard's first cycles.
