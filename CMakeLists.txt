@@ -67,22 +67,41 @@ endfunction()
 imbbop_add_layer(geom SOURCES src/geom/vec2.cc)
 imbbop_add_layer(sim
   SOURCES src/sim/params.cc src/sim/play_mode.cc src/sim/rng.cc src/sim/world.cc src/sim/step.cc
-          src/sim/referee.cc
+          src/sim/referee.cc src/sim/referee_ball_stuck.cc src/sim/referee_offside.cc
+          src/sim/referee_free_kick.cc src/sim/referee_touch.cc src/sim/referee_catch.cc
   DEPS imbbop::geom)
 imbbop_add_layer(model
   SOURCES src/model/imbbop.cc src/model/ball.cc src/model/estimate.cc src/model/shot.cc
           src/model/steal.cc src/model/breakaway.cc src/model/kick.cc
   DEPS imbbop::sim)
+# the build list of strategies: FILE here is src/agent/FILE.cc, which registers itself with
+# IMBBOP_REGISTER_STRATEGY(FILE) (src/agent/strategies.h; README "Adding a strategy").
+# Strategies() calls each registration function in this order, then sorts them by role.
+set(IMBBOP_STRATEGIES
+  striker_imbbop striker_steal striker_margin striker_distance
+  goalie_wait goalie_runout)
+set(IMBBOP_STRATEGY_LIST "// generated from IMBBOP_STRATEGIES in CMakeLists.txt\n")
+set(IMBBOP_STRATEGY_SOURCES)
+foreach(s ${IMBBOP_STRATEGIES})
+  string(APPEND IMBBOP_STRATEGY_LIST "IMBBOP_STRATEGY(${s})\n")
+  list(APPEND IMBBOP_STRATEGY_SOURCES src/agent/${s}.cc)
+endforeach()
+file(CONFIGURE OUTPUT ${PROJECT_BINARY_DIR}/generated/agent/strategy_list.inc
+     CONTENT "${IMBBOP_STRATEGY_LIST}" @ONLY)
 imbbop_add_layer(agent
   SOURCES src/agent/belief.cc src/agent/skills.cc src/agent/strategy.cc src/agent/striker.cc
-          src/agent/striker_imbbop.cc src/agent/striker_steal.cc src/agent/striker_margin.cc
-          src/agent/striker_distance.cc src/agent/goalie.cc src/agent/goalie_wait.cc
-          src/agent/goalie_runout.cc
+          src/agent/goalie.cc ${IMBBOP_STRATEGY_SOURCES} src/agent/game_loop.cc
   DEPS imbbop::model)
+target_include_directories(imbbop_agent PRIVATE
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated/agent>)
 imbbop_add_layer(io
   SOURCES src/io/server_conf.cc src/io/protocol.cc src/io/trace.cc src/io/rcg.cc
-          src/io/input_file.cc
-  DEPS imbbop::sim PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
+          src/io/input_file.cc src/io/explain_json.cc src/io/report_text.cc
+  DEPS imbbop::model nlohmann_json::nlohmann_json PRIVATE fmt::fmt)
+# the pictures (the shot picture and its SVG / matplotlib writer), shared by the CLI and others
+imbbop_add_layer(draw
+  SOURCES src/draw/svg.cc src/draw/shot_picture.cc
+  DEPS imbbop::model imbbop::io PRIVATE fmt::fmt)
 imbbop_add_layer(experiment
   SOURCES src/experiment/stats.cc src/experiment/breakaway.cc src/experiment/findings.cc
           src/experiment/results.cc src/experiment/report.cc src/experiment/trials.cc
@@ -103,7 +122,7 @@ if(IMBBOP_TOOLS)
   find_package(CLI11 REQUIRED)
   add_executable(imbbop
     tools/imbbop/main.cc tools/imbbop/cmd_demo.cc tools/imbbop/cmd_params.cc
-    tools/imbbop/cmd_conformance.cc tools/imbbop/cmd_shot.cc tools/imbbop/svg.cc
+    tools/imbbop/cmd_conformance.cc tools/imbbop/cmd_shot.cc
     tools/imbbop/cmd_breakaway.cc tools/imbbop/cmd_reproduce.cc tools/imbbop/python.cc
     tools/imbbop/sim_options.cc)
   # the figure script, embedded so that an installed imbbop needs no source tree
@@ -113,7 +132,7 @@ if(IMBBOP_TOOLS)
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scripts/figure2.py)
   target_include_directories(imbbop PRIVATE ${PROJECT_BINARY_DIR}/generated)
   target_compile_definitions(imbbop PRIVATE IMBBOP_VERSION="${PROJECT_VERSION}")
-  target_link_libraries(imbbop PRIVATE imbbop::sim imbbop::model imbbop::agent imbbop::experiment imbbop::io CLI11::CLI11 fmt::fmt imbbop_options)
+  target_link_libraries(imbbop PRIVATE imbbop::sim imbbop::model imbbop::agent imbbop::experiment imbbop::io imbbop::draw CLI11::CLI11 fmt::fmt imbbop_options)
   install(TARGETS imbbop RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()
 

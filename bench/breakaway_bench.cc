@@ -13,8 +13,8 @@ namespace {
 void BM_BreakawayPairing(benchmark::State& state) {
   const Params params = Params::Era1999();
   const char* strikers[] = {"s1", "s2", "s3", "s4", "s5"};
-  const auto s = agent::ParseStrategy(strikers[state.range(0)], "striker");
-  const auto g = agent::ParseStrategy("g2", "goalie");
+  const auto s = agent::ParseStrategy(strikers[state.range(0)], agent::Role::kStriker);
+  const auto g = agent::ParseStrategy("g2", agent::Role::kGoalie);
   constexpr std::int64_t kCycles = 20000;
   std::int64_t cycles = 0;
   std::uint64_t seed = 1;
@@ -31,8 +31,8 @@ BENCHMARK(BM_BreakawayPairing)->DenseRange(0, 4)->ArgName("striker")->Unit(bench
 // the paper's whole study: 15 pairings x 10,000 cycles, arg: threads
 void BM_PaperStudy(benchmark::State& state) {
   experiment::StudyConfig cfg;
-  cfg.strikers = agent::ParseStrategyList({"all"}, "striker");
-  cfg.goalies = agent::ParseStrategyList({"all"}, "goalie");
+  cfg.strikers = agent::ParseStrategyList({"all"}, agent::Role::kStriker);
+  cfg.goalies = agent::ParseStrategyList({"all"}, agent::Role::kGoalie);
   cfg.cycles_per_pairing = 10000;
   cfg.threads = static_cast<int>(state.range(0));
   std::int64_t cycles = 0;
@@ -56,8 +56,8 @@ BENCHMARK(BM_PaperStudy)
 // records written as CSV
 void BM_PaperStudyWithTrials(benchmark::State& state) {
   experiment::StudyConfig cfg;
-  cfg.strikers = agent::ParseStrategyList({"all"}, "striker");
-  cfg.goalies = agent::ParseStrategyList({"all"}, "goalie");
+  cfg.strikers = agent::ParseStrategyList({"all"}, agent::Role::kStriker);
+  cfg.goalies = agent::ParseStrategyList({"all"}, agent::Role::kGoalie);
   cfg.cycles_per_pairing = 10000;
   cfg.keep_trials = true;
   std::size_t trials = 0;

@@ -9,7 +9,7 @@ foreach(src ${IMBBOP_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   set(target ${layer}_${name})
   add_executable(${target} ${src})
-  target_link_libraries(${target} PRIVATE imbbop::sim imbbop::model imbbop::agent imbbop::io imbbop::experiment GTest::gtest GTest::gtest_main
+  target_link_libraries(${target} PRIVATE imbbop::sim imbbop::model imbbop::agent imbbop::io imbbop::experiment imbbop::draw GTest::gtest GTest::gtest_main
                         fmt::fmt nlohmann_json::nlohmann_json imbbop_options)
   target_compile_definitions(${target} PRIVATE
     IMBBOP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"

@@ -4,15 +4,11 @@
 #include <cmath>
 
 #include "imbbop/agent/skills.h"
+#include "imbbop/sim/formulas.h"
 
 namespace imbbop::agent::detail {
-namespace {
 
-Vec2 OwnGoal(Side side) {
-  return {(side == Side::kLeft ? -1.0 : 1.0) * Params::kPitchLength * 0.5, 0.0};
-}
-
-}  // namespace
+using rcss::OwnGoal;
 
 Vec2 Goalie::GuardPoint(const Belief& b) {
   const Vec2 g = OwnGoal(b.side());

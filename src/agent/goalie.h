@@ -5,11 +5,12 @@
 
 #include <string>
 
+#include "imbbop/agent/breakaway_report.h"
 #include "imbbop/agent/strategy.h"
 
 namespace imbbop::agent::detail {
 
-class Goalie : public Agent {
+class Goalie : public Agent, public BreakawayGoalie {
  public:
   PlayerCommands Act(const Params& params, const Belief& belief) override;
   void Reset() override {

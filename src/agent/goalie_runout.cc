@@ -3,6 +3,8 @@
 #include "goalie.h"
 #include "strategies.h"
 
+#include "imbbop/sim/formulas.h"
+
 namespace imbbop::agent::detail {
 namespace {
 
@@ -13,7 +15,7 @@ class RunoutGoalie : public Goalie {
 
  protected:
   bool GoForBall(const Belief& b) const override {
-    const Vec2 goal{(b.side() == Side::kLeft ? -1.0 : 1.0) * Params::kPitchLength * 0.5, 0.0};
+    const Vec2 goal = rcss::OwnGoal(b.side());
     return b.ball.pos.dist(goal) <= at_;
   }
 
@@ -24,8 +26,15 @@ class RunoutGoalie : public Goalie {
 
 }  // namespace
 
-std::unique_ptr<Agent> MakeRunoutGoalie(const Params&, const StrategySpec& s) {
-  return std::make_unique<RunoutGoalie>(s);
+IMBBOP_REGISTER_STRATEGY(goalie_runout) {
+  return {.name = "runout",
+          .role = Role::kGoalie,
+          .doc = "strategies 2, 3: run out to take the ball once it is within at of the goal",
+          .params = {{"at", 24.0, 0.0, 120.0, "m, distance from the goal centre"}},
+          .make = [](const Params&, const StrategySpec& s) -> std::unique_ptr<Agent> {
+            return std::make_unique<RunoutGoalie>(s);
+          },
+          .aliases = {{"g2", "runout(at=24)"}, {"g3", "runout(at=35)"}}};
 }
 
 }  // namespace imbbop::agent::detail

@@ -20,8 +20,15 @@ class WaitGoalie : public Goalie {
 
 }  // namespace
 
-std::unique_ptr<Agent> MakeWaitGoalie(const Params&, const StrategySpec& s) {
-  return std::make_unique<WaitGoalie>(s);
+IMBBOP_REGISTER_STRATEGY(goalie_wait) {
+  return {.name = "wait",
+          .role = Role::kGoalie,
+          .doc = "strategy 1: stay on the ball-goal line, go for the ball once it is shot",
+          .params = {},
+          .make = [](const Params&, const StrategySpec& s) -> std::unique_ptr<Agent> {
+            return std::make_unique<WaitGoalie>(s);
+          },
+          .aliases = {{"g1", "wait"}}};
 }
 
 }  // namespace imbbop::agent::detail

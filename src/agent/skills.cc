@@ -5,30 +5,19 @@
 
 #include "imbbop/model/ball.h"
 #include "imbbop/model/imbbop.h"
+#include "imbbop/model/player.h"
+#include "imbbop/sim/formulas.h"
 
 namespace imbbop::agent {
 namespace {
 
-// deg: a mover facing within this of its target needs no turn (the interception model's)
-constexpr double kTurnTolerance = 10.0;
-
-model::MoverLimits Limits(const Params& p, double effort) {
-  model::MoverLimits m;
-  m.speed_max = p.player_speed_max;
-  m.accel_max = p.dash_power_rate * p.max_dash_power * effort;
-  m.decay = p.player_decay;
-  m.turn_max = p.maxmoment;
-  m.inertia = p.inertia_moment;
-  m.turn_tolerance = kTurnTolerance;
-  return m;
-}
+using model::kTurnTolerance;
 
 // the kick-power rate at the ball's place relative to the player (rcssserver's kick formula)
 double KickRate(const Params& p, const PlayerBelief& me, Vec2 ball) {
   const Vec2 rel = ball - me.pos;
-  const double dir_diff = std::fabs(NormalizeRad(rel.th() - Deg2Rad(me.body)));
-  const double dist = std::max(0.0, rel.r() - p.player_size - p.ball_size);
-  return p.kick_power_rate * (1.0 - 0.25 * dir_diff / kPi - 0.25 * dist / p.kickable_margin);
+  return rcss::KickPowerRate(p, rcss::KickDirDiff(rel, me.body),
+                             std::max(0.0, rcss::KickDistBall(p, rel.r())));
 }
 
 // the kick giving the ball acceleration a (capped at maxpower)
@@ -41,9 +30,7 @@ BodyCommand KickFor(const Params& p, const PlayerBelief& me, Vec2 ball, Vec2 a) 
 }  // namespace
 
 Vec2 PredictBall(const Params& params, const BallBelief& ball, int k) {
-  const double d = params.ball_decay;
-  const double f = d >= 1.0 ? k : (1.0 - std::pow(d, k)) / (1.0 - d);
-  return ball.pos + ball.vel * f;
+  return rcss::InertiaPoint(ball.pos, ball.vel, params.ball_decay, k);
 }
 
 BodyCommand GoTo(const Params& params, const PlayerBelief& me, Vec2 target, double power,
@@ -53,7 +40,7 @@ BodyCommand GoTo(const Params& params, const PlayerBelief& me, Vec2 target, doub
   const double diff = NormalizeDeg(to.th_deg() - me.body);
   if (std::fabs(diff) > tolerance) {
     // the moment that turns by diff at this speed (rcssserver divides by 1 + inertia |v|)
-    const double moment = diff * (1.0 + params.inertia_moment * me.vel.r());
+    const double moment = rcss::TurnMomentFor(diff, me.vel.r(), params.inertia_moment);
     return BodyCommand::Turn(std::clamp(moment, params.minmoment, params.maxmoment));
   }
   return BodyCommand::Dash(power);
@@ -61,7 +48,7 @@ BodyCommand GoTo(const Params& params, const PlayerBelief& me, Vec2 target, doub
 
 Interception PredictInterception(const Params& params, const PlayerBelief& me,
                                  const BallBelief& ball, double reach, int max_cycles) {
-  const model::MoverLimits m = Limits(params, 1.0);
+  const model::MoverLimits m = model::PlayerMover(params, 1.0);
   const Vec2 body_u = Vec2::FromPolarDeg(1.0, me.body);
   static const double cos_tolerance = std::cos(Deg2Rad(kTurnTolerance));
   Interception best;
@@ -73,8 +60,7 @@ Interception PredictInterception(const Params& params, const PlayerBelief& me,
     // dynamics cannot either (and this needs no square root or atan2)
     const double budget = reach + k * m.speed_max;
     if (to.r2() > budget * budget) {
-      p += v;
-      v *= params.ball_decay;
+      rcss::InertiaStep(p, v, params.ball_decay);
       continue;
     }
     const double r = to.r();
@@ -89,8 +75,7 @@ Interception PredictInterception(const Params& params, const PlayerBelief& me,
       best = {true, k, p};
       return best;
     }
-    p += v;
-    v *= params.ball_decay;
+    rcss::InertiaStep(p, v, params.ball_decay);
   }
   best.point = p;
   return best;
@@ -160,21 +145,17 @@ BodyCommand Dribble(const Params& params, const Belief& b, Vec2 target, double s
   }
   // the speed that keeps the ball about 0.7 m ahead after this kick and two dashes (a 1-D
   // look-ahead of the player along dir with rcssserver's dash and decay), at most speed
-  const double accel = params.dash_power_rate * params.max_dash_power * b.effort;
+  const double accel = rcss::PlayerLimitsOf(params, b.effort).accel_max;
   double best_s = 0.3, best_err = 1e9;
   for (double s = 0.3; s <= speed + 1e-9; s += 0.05) {
     double p = 0.0, v = std::max(0.0, me.vel.dot(dir));
     double q = (b.ball.pos - me.pos).dot(dir), w = s;
-    p += v;  // the kick cycle: no dash
-    v *= params.player_decay;
-    q += w;
-    w *= params.ball_decay;
+    rcss::InertiaStep(p, v, params.player_decay);  // the kick cycle: no dash
+    rcss::InertiaStep(q, w, params.ball_decay);
     for (int k = 0; k < 2; ++k) {
       v = std::min(v + accel, params.player_speed_max);
-      p += v;
-      v *= params.player_decay;
-      q += w;
-      w *= params.ball_decay;
+      rcss::InertiaStep(p, v, params.player_decay);
+      rcss::InertiaStep(q, w, params.ball_decay);
     }
     const double err = std::fabs(q - p - 0.7);
     if (err < best_err) {
@@ -191,7 +172,7 @@ BodyCommand CatchIfPossible(const Params& params, const Belief& b) {
     return {};
   }
   // only inside the own penalty area (a catch outside is a catch fault)
-  const double s = me.side == Side::kLeft ? -1.0 : 1.0;
+  const double s = rcss::OwnGoal(me.side).x > 0.0 ? 1.0 : -1.0;
   const Vec2 ball = b.ball.pos;
   if (s * ball.x < Params::kPitchLength * 0.5 - Params::kPenaltyAreaLength ||
       std::fabs(ball.y) > Params::kPenaltyAreaWidth * 0.5) {

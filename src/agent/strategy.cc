@@ -61,73 +61,54 @@ const StrategyInfo* FindInfo(std::string_view name) {
 
 }  // namespace
 
+// the registration functions of the build list (CMakeLists.txt IMBBOP_STRATEGIES)
+namespace detail {
+#define IMBBOP_STRATEGY(FILE) StrategyInfo IMBBOP_STRATEGY_FUNCTION(FILE)();
+#include "strategy_list.inc"
+#undef IMBBOP_STRATEGY
+}  // namespace detail
+
+std::string_view RoleName(Role role) {
+  switch (role) {
+    case Role::kStriker: return "striker";
+    case Role::kGoalie: return "goalie";
+    case Role::kDefender: return "defender";
+    case Role::kMidfielder: return "midfielder";
+    case Role::kForward: return "forward";
+  }
+  return "?";
+}
+
+std::optional<Role> ParseRole(std::string_view name) {
+  for (const Role r : kRoles) {
+    if (RoleName(r) == name) return r;
+  }
+  return std::nullopt;
+}
+
 const std::vector<StrategyInfo>& Strategies() {
   static const std::vector<StrategyInfo> kAll = [] {
-    std::vector<StrategyInfo> v;
-    v.push_back({"imbbop",
-                 "striker",
-                 "both models (paper's strategy 1): shoot when shot-margin < margin or the "
-                 "goalie's cycles-to-steal < steal",
-                 {{"margin", 1.0, -50.0, 50.0, "cycles, shot-margin threshold"},
-                  {"steal", 6.0, 0.0, 50.0, "cycles, cycles-to-steal threshold"},
-                  {"noise_z", 1.96, 0.0, 5.0,
-                   "sd: aim inside the post by this many standard deviations of the ball's "
-                   "sideways noise at the goal (0: 0.7 m inside the post, the plain rule)",
-                   true}},
-                 &detail::MakeImbbopStriker});
-    v.push_back({"steal",
-                 "striker",
-                 "stealing model only (strategy 2): shoot when cycles-to-steal < steal",
-                 {{"steal", 6.0, 0.0, 50.0, "cycles, cycles-to-steal threshold"},
-                  {"noise_z", 1.96, 0.0, 5.0,
-                   "sd: aim inside the post by this many standard deviations of the ball's "
-                   "sideways noise at the goal (0: 0.7 m inside the post, the plain rule)",
-                   true}},
-                 &detail::MakeStealStriker});
-    v.push_back({"margin",
-                 "striker",
-                 "shot-margin model only (strategy 3): shoot when shot-margin < margin",
-                 {{"margin", 1.0, -50.0, 50.0, "cycles, shot-margin threshold"},
-                  {"noise_z", 1.96, 0.0, 5.0,
-                   "sd: aim inside the post by this many standard deviations of the ball's "
-                   "sideways noise at the goal (0: 0.7 m inside the post, the plain rule)",
-                   true}},
-                 &detail::MakeMarginStriker});
-    v.push_back({"distance",
-                 "striker",
-                 "no model (strategies 4, 5): shoot once the ball is within d of the goal",
-                 {{"d", 17.0, 0.0, 120.0, "m, distance from the goal centre"},
-                  {"noise_z", 1.96, 0.0, 5.0,
-                   "sd: aim inside the post by this many standard deviations of the ball's "
-                   "sideways noise at the goal (0: 0.7 m inside the post, the plain rule)",
-                   true}},
-                 &detail::MakeDistanceStriker});
-    v.push_back({"wait",
-                 "goalie",
-                 "strategy 1: stay on the ball-goal line, go for the ball once it is shot",
-                 {},
-                 &detail::MakeWaitGoalie});
-    v.push_back({"runout",
-                 "goalie",
-                 "strategies 2, 3: run out to take the ball once it is within at of the goal",
-                 {{"at", 24.0, 0.0, 120.0, "m, distance from the goal centre"}},
-                 &detail::MakeRunoutGoalie});
+    std::vector<StrategyInfo> v = {
+#define IMBBOP_STRATEGY(FILE) detail::IMBBOP_STRATEGY_FUNCTION(FILE)(),
+#include "strategy_list.inc"
+#undef IMBBOP_STRATEGY
+    };
+    std::stable_sort(v.begin(), v.end(), [](const StrategyInfo& x, const StrategyInfo& y) {
+      return x.role < y.role;
+    });
     return v;
   }();
   return kAll;
 }
 
 const std::vector<std::pair<std::string, std::string>>& Aliases() {
-  static const std::vector<std::pair<std::string, std::string>> kAliases = {
-      {"s1", "imbbop(margin=1,steal=6)"},
-      {"s2", "steal(steal=6)"},
-      {"s3", "margin(margin=1)"},
-      {"s4", "distance(d=17)"},
-      {"s5", "distance(d=25)"},
-      {"g1", "wait"},
-      {"g2", "runout(at=24)"},
-      {"g3", "runout(at=35)"},
-  };
+  static const std::vector<std::pair<std::string, std::string>> kAliases = [] {
+    std::vector<std::pair<std::string, std::string>> v;
+    for (const StrategyInfo& i : Strategies()) {
+      for (const StrategyAlias& a : i.aliases) v.emplace_back(a.alias, a.spec);
+    }
+    return v;
+  }();
   return kAliases;
 }
 
@@ -202,7 +183,7 @@ std::vector<double> ExpandRange(const std::string& name, const ParamSpec& ps,
   return out;
 }
 
-ParsedSpec ParseRanges(std::string_view text_in, std::string_view role) {
+ParsedSpec ParseRanges(std::string_view text_in, Role role) {
   std::string text = Trim(text_in);
   ParsedSpec parsed;
   for (const auto& [a, full] : Aliases()) {
@@ -216,16 +197,19 @@ ParsedSpec ParseRanges(std::string_view text_in, std::string_view role) {
   const std::string name = Trim(text.substr(0, open));
   const StrategyInfo* info = FindInfo(name);
   if (info == nullptr) {
-    std::string known;
+    std::string known, aliases;
     for (const StrategyInfo& i : Strategies()) {
-      if (i.role == role) known += (known.empty() ? "" : ", ") + i.name;
+      if (i.role != role) continue;
+      known += (known.empty() ? "" : ", ") + i.name;
+      for (const StrategyAlias& a : i.aliases) aliases += (aliases.empty() ? "" : ", ") + a.alias;
     }
-    throw StrategyError("unknown " + std::string(role) + " strategy '" + io::Escaped(name) +
-                        "' (known: " + known + "; aliases " + (role == "striker" ? "s1..s5" : "g1..g3") + ")");
+    throw StrategyError("unknown " + std::string(RoleName(role)) + " strategy '" +
+                        io::Escaped(name) + "' (known: " + known +
+                        (aliases.empty() ? "" : "; aliases " + aliases) + ")");
   }
   if (info->role != role) {
-    throw StrategyError("'" + name + "' is a " + info->role + " strategy, not a " +
-                        std::string(role) + " one");
+    throw StrategyError("'" + name + "' is a " + std::string(RoleName(info->role)) +
+                        " strategy, not a " + std::string(RoleName(role)) + " one");
   }
   parsed.info = info;
   for (const ParamSpec& p : info->params) parsed.values.push_back({p.default_value});
@@ -310,7 +294,7 @@ std::vector<StrategySpec> Expand(const ParsedSpec& parsed) {
 
 }  // namespace
 
-StrategySpec ParseStrategy(std::string_view text, std::string_view role) {
+StrategySpec ParseStrategy(std::string_view text, Role role) {
   const ParsedSpec parsed = ParseRanges(text, role);
   if (parsed.has_range) {
     throw StrategyError("'" + io::Escaped(Trim(text)) +
@@ -320,15 +304,14 @@ StrategySpec ParseStrategy(std::string_view text, std::string_view role) {
   return Expand(parsed).front();
 }
 
-std::vector<StrategySpec> ParseStrategyList(const std::vector<std::string>& items,
-                                            std::string_view role) {
+std::vector<StrategySpec> ParseStrategyList(const std::vector<std::string>& items, Role role) {
   std::vector<StrategySpec> out;
   for (const std::string& item : items) {
     if (Trim(item) == "all") {
-      // the aliases that name a strategy of this role
-      for (const auto& [a, full] : Aliases()) {
-        const StrategyInfo* info = FindInfo(Trim(full.substr(0, full.find('('))));
-        if (info != nullptr && info->role == role) out.push_back(ParseStrategy(a, role));
+      // the aliases registered with the strategies of this role
+      for (const StrategyInfo& i : Strategies()) {
+        if (i.role != role) continue;
+        for (const StrategyAlias& a : i.aliases) out.push_back(ParseStrategy(a.alias, role));
       }
     } else {
       for (StrategySpec& s : Expand(ParseRanges(item, role))) out.push_back(std::move(s));

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "imbbop/agent/skills.h"
+#include "imbbop/sim/formulas.h"
 
 namespace imbbop::agent::detail {
 
@@ -22,6 +23,13 @@ StrikerOptions StrikerOptionsOf(const StrategySpec& spec) {
   StrikerOptions o;
   if (const auto it = spec.params.find("noise_z"); it != spec.params.end()) o.noise_z = it->second;
   return o;
+}
+
+ParamSpec NoiseZParam() {
+  return {"noise_z", 1.96, 0.0, 5.0,
+          "sd: aim inside the post by this many standard deviations of the ball's sideways "
+          "noise at the goal (0: 0.7 m inside the post, the plain rule)",
+          true};
 }
 
 void ShotContext::Rate() const {
@@ -92,8 +100,8 @@ PlayerCommands Striker::Act(const Params& params, const Belief& b) {
   const PlayerBelief& me = b.me();
   const double area = params.kickable_area();
   const bool kickable = b.ball.pos.dist2(me.pos) <= area * area;
-  const double sign = me.side == Side::kLeft ? 1.0 : -1.0;
-  const Vec2 goal{sign * Params::kPitchLength * 0.5, 0.0};
+  const Vec2 goal = rcss::AttackedGoal(me.side);
+  const double sign = goal.x > 0.0 ? 1.0 : -1.0;
 
   // the kicks after the first of a shot
   if (shooting_) {

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "imbbop/agent/breakaway_report.h"
 #include "imbbop/agent/strategy.h"
 #include "imbbop/model/ball.h"
 #include "imbbop/model/kick.h"
@@ -28,6 +29,8 @@ struct StrikerOptions {
 
 // The options a striker strategy's spec sets (noise_z), the rest at their defaults.
 StrikerOptions StrikerOptionsOf(const StrategySpec& spec);
+// The optional noise_z parameter every striker strategy registers, last.
+ParamSpec NoiseZParam();
 
 class Striker;
 
@@ -71,7 +74,7 @@ class ShotContext {
   mutable Vec2 target_;
 };
 
-class Striker : public Agent {
+class Striker : public Agent, public BreakawayStriker {
  public:
   explicit Striker(const Params& params, const StrikerOptions& options = {});
   PlayerCommands Act(const Params& params, const Belief& belief) override;

@@ -22,8 +22,15 @@ class DistanceStriker : public Striker {
 
 }  // namespace
 
-std::unique_ptr<Agent> MakeDistanceStriker(const Params& p, const StrategySpec& s) {
-  return std::make_unique<DistanceStriker>(p, s);
+IMBBOP_REGISTER_STRATEGY(striker_distance) {
+  return {.name = "distance",
+          .role = Role::kStriker,
+          .doc = "no model (strategies 4, 5): shoot once the ball is within d of the goal",
+          .params = {{"d", 17.0, 0.0, 120.0, "m, distance from the goal centre"}, NoiseZParam()},
+          .make = [](const Params& p, const StrategySpec& s) -> std::unique_ptr<Agent> {
+            return std::make_unique<DistanceStriker>(p, s);
+          },
+          .aliases = {{"s4", "distance(d=17)"}, {"s5", "distance(d=25)"}}};
 }
 
 }  // namespace imbbop::agent::detail

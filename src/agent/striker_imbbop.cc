@@ -28,8 +28,18 @@ class ImbbopStriker : public Striker {
 
 }  // namespace
 
-std::unique_ptr<Agent> MakeImbbopStriker(const Params& p, const StrategySpec& s) {
-  return std::make_unique<ImbbopStriker>(p, s);
+IMBBOP_REGISTER_STRATEGY(striker_imbbop) {
+  return {.name = "imbbop",
+          .role = Role::kStriker,
+          .doc = "both models (paper's strategy 1): shoot when shot-margin < margin or the "
+                 "goalie's cycles-to-steal < steal",
+          .params = {{"margin", 1.0, -50.0, 50.0, "cycles, shot-margin threshold"},
+                     {"steal", 6.0, 0.0, 50.0, "cycles, cycles-to-steal threshold"},
+                     NoiseZParam()},
+          .make = [](const Params& p, const StrategySpec& s) -> std::unique_ptr<Agent> {
+            return std::make_unique<ImbbopStriker>(p, s);
+          },
+          .aliases = {{"s1", "imbbop(margin=1,steal=6)"}}};
 }
 
 }  // namespace imbbop::agent::detail

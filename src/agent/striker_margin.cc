@@ -22,8 +22,16 @@ class MarginStriker : public Striker {
 
 }  // namespace
 
-std::unique_ptr<Agent> MakeMarginStriker(const Params& p, const StrategySpec& s) {
-  return std::make_unique<MarginStriker>(p, s);
+IMBBOP_REGISTER_STRATEGY(striker_margin) {
+  return {.name = "margin",
+          .role = Role::kStriker,
+          .doc = "shot-margin model only (strategy 3): shoot when shot-margin < margin",
+          .params = {{"margin", 1.0, -50.0, 50.0, "cycles, shot-margin threshold"},
+                     NoiseZParam()},
+          .make = [](const Params& p, const StrategySpec& s) -> std::unique_ptr<Agent> {
+            return std::make_unique<MarginStriker>(p, s);
+          },
+          .aliases = {{"s3", "margin(margin=1)"}}};
 }
 
 }  // namespace imbbop::agent::detail

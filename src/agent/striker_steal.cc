@@ -22,8 +22,16 @@ class StealStriker : public Striker {
 
 }  // namespace
 
-std::unique_ptr<Agent> MakeStealStriker(const Params& p, const StrategySpec& s) {
-  return std::make_unique<StealStriker>(p, s);
+IMBBOP_REGISTER_STRATEGY(striker_steal) {
+  return {.name = "steal",
+          .role = Role::kStriker,
+          .doc = "stealing model only (strategy 2): shoot when cycles-to-steal < steal",
+          .params = {{"steal", 6.0, 0.0, 50.0, "cycles, cycles-to-steal threshold"},
+                     NoiseZParam()},
+          .make = [](const Params& p, const StrategySpec& s) -> std::unique_ptr<Agent> {
+            return std::make_unique<StealStriker>(p, s);
+          },
+          .aliases = {{"s2", "steal(steal=6)"}}};
 }
 
 }  // namespace imbbop::agent::detail

@@ -10,6 +10,8 @@
 #include <thread>
 
 #include "imbbop/agent/belief.h"
+#include "imbbop/agent/breakaway_report.h"
+#include "imbbop/agent/game_loop.h"
 #include "imbbop/sim/step.h"
 
 namespace imbbop::experiment {
@@ -45,7 +47,7 @@ class TrialTracker {
   void Begin(const World& w, std::uint64_t seed) {
     rec_ = TrialRecord{};
     rec_.seed = seed;
-    rec_.start_time = w.time;
+    trial_start_ = w.time;
     rec_.start_x = w.ball.pos.x;
     rec_.start_y = w.ball.pos.y;
     released_ = rebound_ = post_ = false;
@@ -54,7 +56,13 @@ class TrialTracker {
   bool Observe(const Params& params, const TrialSetup& setup, const World& w, const Events& ev,
                const agent::Agent& striker) {
     ++rec_.cycles;
-    const auto shot = striker.shot();
+    // the striker's shot, if it reports one (agent/breakaway_report.h; cast once per agent)
+    if (&striker != striker_) {
+      striker_ = &striker;
+      reporter_ = dynamic_cast<const agent::BreakawayStriker*>(&striker);
+    }
+    const std::optional<agent::ShotRecord> shot =
+        reporter_ != nullptr ? reporter_->shot() : std::nullopt;
     if (!released_ && shot && shot->release_time >= 0) {
       // the final kick was this cycle's: the speed it gave (before this cycle's decay)
       released_ = true;
@@ -91,7 +99,7 @@ class TrialTracker {
     }
     if (shot) {
       rec_.shot = true;
-      rec_.decision_cycle = shot->time - rec_.start_time;
+      rec_.decision_cycle = shot->time - trial_start_;
       rec_.decision_distance = shot->goal_distance;
       rec_.shot_margin = shot->shot_margin;
       rec_.cycles_to_steal = shot->cycles_to_steal;
@@ -105,8 +113,11 @@ class TrialTracker {
 
  private:
   TrialRecord rec_;
+  const agent::Agent* striker_ = nullptr;                // the agent reporter_ was cast from
+  const agent::BreakawayStriker* reporter_ = nullptr;  // its shot reports, if any
   bool released_ = false, rebound_ = false, post_ = false;
   int shot_time_ = -1;
+  int trial_start_ = 0;  // the world's clock at the trial's start
 };
 
 // The seed of trial index of a shard seeded shard_seed.
@@ -123,21 +134,23 @@ class TrialRunner {
       : params_(params),
         setup_(setup),
         striker_(agent::MakeAgent(params, striker)),
-        goalie_(agent::MakeAgent(params, goalie)) {}
+        goalie_(agent::MakeAgent(params, goalie)) {
+    seats_[0].slot = kStriker;
+    seats_[0].agent = striker_.get();
+    seats_[1].slot = kGoalie;
+    seats_[1].agent = goalie_.get();
+  }
 
-  // Runs the trial seeded seed from world time start_time for at most budget cycles; false if
-  // the budget ran out first (the trial is then not counted). used receives the cycles.
+  // Runs the trial seeded seed for at most budget cycles; false if the budget ran out first (the
+  // trial is then not counted). used receives the cycles. start_time is the trial's place on
+  // the pairing's clock: an observer sees the world with that clock and the pairing's score.
   bool Run(std::uint64_t seed, int start_time, std::int64_t budget, CycleObserver* observer,
            TrialRecord* rec, std::int64_t* used) {
-    // a fresh world per trial, so a trial replays from its seed alone (the clock and the score
-    // run on, for game logs)
+    // a fresh world per trial, so a trial replays from its seed alone
     World& w = world_;
-    const auto score = w.score;
     w = MakeWorld(params_, seed);
-    w.score = score;
     AddPlayer(params_, w, Side::kLeft, 9, false, {0.0, 0.0}, 0.0);
     AddPlayer(params_, w, Side::kRight, 1, true, {50.0, 0.0}, 180.0);
-    w.time = start_time;
     StartTrial(params_, setup_, w);
     striker_->Reset();
     goalie_->Reset();
@@ -146,15 +159,21 @@ class TrialRunner {
     Commands cmds{};
     *used = 0;
     while (*used < budget) {
-      agent::UpdateExactBelief(w, kStriker, bs_);
-      agent::UpdateExactBelief(w, kGoalie, bg_);
-      cmds[kStriker] = striker_->Act(params_, bs_);
-      cmds[kGoalie] = goalie_->Act(params_, bg_);
-      const Events ev = Step(params_, w, cmds);
+      const Events ev = agent::PlayCycle(params_, w, seats_, cmds);
       ++*used;
-      if (observer != nullptr) observer->OnCycle(w);
+      if (observer != nullptr) {
+        // the game log's view: the pairing's clock and score run on from trial to trial
+        World shown = w;
+        shown.time += start_time;
+        shown.score[0] += score_[0];
+        shown.score[1] += score_[1];
+        observer->OnCycle(shown);
+      }
       if (tracker.Observe(params_, setup_, w, ev, *striker_)) {
         *rec = tracker.rec();
+        rec->start_time = start_time;
+        score_[0] += w.score[0];
+        score_[1] += w.score[1];
         return true;
       }
     }
@@ -167,7 +186,8 @@ class TrialRunner {
   const TrialSetup& setup_;
   std::unique_ptr<agent::Agent> striker_, goalie_;
   World world_;
-  agent::Belief bs_, bg_;  // kept across cycles: only what changes is updated
+  std::array<agent::Seat, 2> seats_;  // the striker's and the goalie's
+  std::array<int, 2> score_{};        // the pairing's score before this trial
 };
 
 // a trial's fingerprint
@@ -261,7 +281,7 @@ PairingResult RunPairing(const Params& params, const agent::StrategySpec& strike
     const bool done = runner.Run(TrialSeed(seed, index), time, budget - c, observer, &rec, &used);
     c += used;
     r.cycles += used;
-    time = runner.world().time;
+    time += runner.world().time;  // the trial's clock (it stands still in stoppages)
     if (!done) break;  // cut off by the end of the budget: not counted
     rec.index = index;
     ++r.attempts;

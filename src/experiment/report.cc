@@ -11,6 +11,7 @@
 
 #include "imbbop/experiment/results.h"
 #include "imbbop/experiment/stats.h"
+#include "imbbop/sim/formulas.h"
 
 namespace imbbop::experiment {
 namespace {
@@ -423,8 +424,7 @@ Report BuildReport(const ReportInput& in) {
           "ball at most {:g} m/cycle: a goalie that runs out meets the striker with a large "
           "catch area against slow shots.\n",
           p.profile, p.config.params.catchable_area_l,
-          std::min(p.config.params.kick_power_rate * p.config.params.maxpower,
-                   p.config.params.ball_accel_max));
+          rcss::MaxKickAccel(p.config.params, 0.0, 0.0));
     }
     const auto [lo, hi] = AttemptRange(p);
     md += fmt::format(

@@ -422,8 +422,8 @@ World TraceInitialWorld(const Params& params, const Trace& trace) {
   }
   // the referee's memory starts as after a trainer placement: ball-stuck circle and
   // goal-line reference where the ball is
-  w.referee.stuck_anchor = w.ball.pos;
-  w.referee.prev_ball_pos = w.ball.pos;
+  w.referee.ball_stuck.anchor = w.ball.pos;
+  w.referee.touch.prev_ball_pos = w.ball.pos;
   return w;
 }
 

@@ -3,13 +3,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "imbbop/sim/formulas.h"
+
 namespace imbbop::model {
 
 double BallDistance(const Params& params, double v, int n) {
-  if (n <= 0) return 0.0;
-  const double d = params.ball_decay;
-  if (d >= 1.0) return v * n;
-  return v * (1.0 - std::pow(d, n)) / (1.0 - d);
+  return rcss::InertiaDistance(v, params.ball_decay, n);
 }
 
 std::optional<int> BallCycles(const Params& params, double v, double dist) {
@@ -38,7 +37,7 @@ BallTravel::BallTravel(double ball_decay) : decay_(ball_decay) {
 
 double BallTravel::Distance(double v, int k) const {
   if (k <= kTable) return v * unit_[k];
-  return v * (decay_ >= 1.0 ? k : (1.0 - std::pow(decay_, k)) / (1.0 - decay_));
+  return v * rcss::InertiaFactor(decay_, k);
 }
 
 std::optional<int> BallTravel::Cycles(double v, double dist) const {
@@ -60,11 +59,9 @@ double MaxKickAccel(const Params& params, Vec2 player_pos, double body, Vec2 bal
   const Vec2 rel = ball_pos - player_pos;
   const double area = params.kickable_area();
   if (rel.r2() > area * area) return 0.0;
-  const double dir_diff = std::fabs(NormalizeRad(rel.th() - Deg2Rad(body)));
-  const double dist_ball = std::max(0.0, rel.r() - params.player_size - params.ball_size);
-  const double eff = params.maxpower * params.kick_power_rate *
-                     (1.0 - 0.25 * dir_diff / kPi - 0.25 * dist_ball / params.kickable_margin);
-  return std::clamp(eff, 0.0, params.ball_accel_max);
+  const double dir_diff = rcss::KickDirDiff(rel, body);
+  const double dist_ball = std::max(0.0, rcss::KickDistBall(params, rel.r()));
+  return rcss::MaxKickAccel(params, dir_diff, dist_ball);
 }
 
 namespace {
@@ -90,8 +87,8 @@ double OneKickSpeed(const Params& params, Vec2 player_pos, double body, Vec2 bal
 
 KickPlan IdealShot(const Params& params) {
   // one kick from the best spot: the ball touching the player, straight ahead
-  const double one = std::min(
-      {params.maxpower * params.kick_power_rate, params.ball_accel_max, params.ball_speed_max});
+  const double one = std::min({rcss::KickAccel(params, params.maxpower, 0.0, 0.0),
+                               params.ball_accel_max, params.ball_speed_max});
   KickPlan best{one, 1};
   if (one >= params.ball_speed_max) return best;
   // two kicks: a first kick that keeps the ball kickable (and off the player's body) and

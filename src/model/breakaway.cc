@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "imbbop/sim/formulas.h"
+
 namespace imbbop::model {
 
 double BreakawayCone::half_angle() const {
@@ -26,7 +28,7 @@ bool BreakawayCone::Contains(Vec2 p) const {
 BreakawayCone MakeCone(const Params& params, Vec2 vertex, Side attacking, double min_distance) {
   BreakawayCone c;
   c.vertex = vertex;
-  c.goal = {Params::kPitchLength * 0.5 * (attacking == Side::kRight ? -1.0 : 1.0), 0.0};
+  c.goal = rcss::AttackedGoal(attacking);
   c.half_width = params.goal_width * 0.5;
   c.min_distance = min_distance;
   return c;

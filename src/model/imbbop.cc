@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "imbbop/sim/formulas.h"
+
 namespace imbbop::model {
 
 double MinTimeBySpeed(double dist, double speed_max) {
@@ -27,16 +29,14 @@ double MinSteps(Bound bound, const MoverLimits& m, double dist, double turn_deg,
   double left = std::fabs(turn_deg);
   int steps = 0;
   while (left > m.turn_tolerance && steps < max_steps) {
-    left -= m.turn_max / (1.0 + m.inertia * v);
-    covered += v;  // drifting toward the target while turning counts
-    v *= m.decay;
+    left -= rcss::EffectiveTurn(m.turn_max, v, m.inertia);
+    rcss::InertiaStep(covered, v, m.decay);  // drifting toward the target while turning counts
     ++steps;
     if (covered >= dist) return steps;
   }
   while (steps < max_steps) {
     v = std::min(v + m.accel_max, m.speed_max);
-    covered += v;
-    v *= m.decay;
+    rcss::InertiaStep(covered, v, m.decay);
     ++steps;
     if (covered >= dist - 1e-12) return steps;
   }

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "imbbop/model/ball.h"
+#include "imbbop/sim/formulas.h"
 
 namespace imbbop::model {
 namespace {
@@ -12,15 +13,14 @@ namespace {
 constexpr int kMaxKicks = KickPlanner::kMaxKicks;
 constexpr int kRefineLevels = KickPlanner::kRefineLevels;
 
-// the kick-rate factor 1 - 0.25 dir_diff / 180 - 0.25 dist / kickable_margin
-double RateFactor(const Params& p, double dir_diff_rad, double r) {
-  const double dist = std::max(0.0, r - p.player_size - p.ball_size);
-  return 1.0 - 0.25 * dir_diff_rad / kPi - 0.25 * dist / p.kickable_margin;
+// the kick's dist_ball (m) of a ball r m from the player's centre, clamped at 0
+double DistBall(const Params& p, double r) {
+  return std::max(0.0, rcss::KickDistBall(p, r));
 }
 
-// the largest acceleration a kick gives at that rate factor (m/cycle^2)
-double AccelAt(const Params& p, double factor) {
-  return std::clamp(p.maxpower * p.kick_power_rate * factor, 0.0, p.ball_accel_max);
+// the largest acceleration a kick gives a ball r m away at dir_diff_rad (m/cycle^2)
+double AccelAt(const Params& p, double dir_diff_rad, double r) {
+  return rcss::MaxKickAccel(p, dir_diff_rad, DistBall(p, r));
 }
 
 // the fastest speed along unit u reachable by adding at most a to velocity v (capped)
@@ -67,8 +67,7 @@ class PlanSearch {
     Vec2 pos = s.player_pos, vel = s.player_vel;
     for (int k = 0; k < kMaxKicks; ++k) {
       player_[k] = pos;
-      pos += vel;
-      vel *= p_.player_decay;
+      rcss::InertiaStep(pos, vel, p_.player_decay);
     }
     vmax2_ = p_.ball_speed_max * p_.ball_speed_max;
   }
@@ -94,7 +93,7 @@ class PlanSearch {
     // |ang| within [0, pi] (a refined direction may step just past +-pi)
     double dd = std::fabs(ang);
     if (dd > kPi) dd = 2.0 * kPi - dd;
-    *a_next = AccelAt(p_, RateFactor(p_, dd, r));
+    *a_next = AccelAt(p_, dd, r);
     return true;
   }
   // the same to grid spot sp, whose kick rate is tabulated
@@ -368,8 +367,7 @@ KickPlanner::KickPlanner(const Params& params) : params_(params), travel_(params
       s.unit = Vec2::FromPolarDeg(1.0, deg);
       s.angle = Deg2Rad(deg);
       s.radius = inner + f * params.kickable_margin;
-      s.accel =
-          AccelAt(params, RateFactor(params, std::fabs(Deg2Rad(NormalizeDeg(deg))), s.radius));
+      s.accel = AccelAt(params, std::fabs(Deg2Rad(NormalizeDeg(deg))), s.radius);
     }
   }
   double step = 15.0;
@@ -530,7 +528,7 @@ double KickAccelMax(const Params& params, Vec2 rel, Vec2 body_unit) {
   const double r = rel.r();
   if (r > params.kickable_area()) return 0.0;
   const double c = r > 0.0 ? std::clamp(rel.dot(body_unit) / r, -1.0, 1.0) : 1.0;
-  return AccelAt(params, RateFactor(params, std::acos(c), r));
+  return AccelAt(params, std::acos(c), r);
 }
 
 void KickCommandFor(const Params& params, Vec2 rel, double body, Vec2 accel, double* power,
@@ -538,7 +536,7 @@ void KickCommandFor(const Params& params, Vec2 rel, double body, Vec2 accel, dou
   const double r = rel.r();
   const Vec2 bu = Vec2::FromPolarDeg(1.0, body);
   const double c = r > 0.0 ? std::clamp(rel.dot(bu) / r, -1.0, 1.0) : 1.0;
-  const double rate = params.kick_power_rate * RateFactor(params, std::acos(c), r);
+  const double rate = rcss::KickPowerRate(params, std::acos(c), DistBall(params, r));
   *power = rate > 0.0 ? std::min(accel.r() / rate, params.maxpower) : params.maxpower;
   *dir = NormalizeDeg(accel.th_deg() - body);
 }

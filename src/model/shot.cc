@@ -6,6 +6,8 @@
 #include <string>
 
 #include "imbbop/model/ball.h"
+#include "imbbop/model/player.h"
+#include "imbbop/sim/formulas.h"
 
 namespace imbbop::model {
 namespace {
@@ -33,7 +35,7 @@ void Check(const ShotInput& in) {
 }  // namespace
 
 std::array<Vec2, 2> ShotTargets(const Params& params, const ShotOptions& o) {
-  const double x = Params::kPitchLength * 0.5 * (o.attacking == Side::kRight ? -1.0 : 1.0);
+  const double x = rcss::AttackedGoal(o.attacking).x;
   const double y = std::max(0.0, params.goal_width * 0.5 - o.target_inset);
   return {Vec2{x, -y}, Vec2{x, y}};
 }
@@ -48,12 +50,7 @@ ShotModel::ShotModel(const Params& params, const ShotOptions& options)
       player_speed_max_(params.player_speed_max),
       targets_(ShotTargets(params, options)),
       travel_(params.ball_decay) {
-  goalie_.speed_max = params.player_speed_max;
-  goalie_.accel_max = params.dash_power_rate * params.max_dash_power * params.effort_init;
-  goalie_.decay = params.player_decay;
-  goalie_.turn_max = params.maxmoment;
-  goalie_.inertia = params.inertia_moment;
-  goalie_.turn_tolerance = 10.0;
+  goalie_ = PlayerMover(params, params.effort_init);
   if (options_.teammate_shot.speed <= 0.0) options_.teammate_shot = IdealShot(params);
 }
 

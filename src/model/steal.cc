@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "imbbop/model/player.h"
+
 namespace imbbop::model {
 
 StealExplain CyclesToSteal(const Params& params, Vec2 ball, Vec2 holder,
@@ -33,12 +35,8 @@ StealExplain CyclesToSteal(const Params& params, Vec2 ball, Vec2 holder,
       e.holder_in_way = holder.dist(closest) < 2.0 * params.player_size;
     }
   }
-  MoverLimits m;
+  MoverLimits m = PlayerMover(params, params.effort_init, 0.0);
   m.speed_max = vmax;
-  m.accel_max = params.dash_power_rate * params.max_dash_power * params.effort_init;
-  m.decay = params.player_decay;
-  m.turn_max = params.maxmoment;
-  m.inertia = params.inertia_moment;
   e.run_cycles = MinSteps(o.bound, m, e.distance);
   e.cycles_to_steal = e.run_cycles + (e.holder_in_way ? o.detour_cycles : 0);
   e.kick_away_cycles = o.kick_away_cycles;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "imbbop/sim/formulas.h"
 #include "imbbop/sim/params.h"
 #include "internal.h"
 
@@ -190,12 +191,7 @@ void ApplyPendingDash(const Params& params, Rng& rng, Player& p) {
   double dir_rate = 1.0;
   if (params.omni_dash) {
     // the rate of the clipped, stepped direction (the traces show a sent 200 acts as 180)
-    const double raw = std::fabs(dir);
-    dir_rate = std::fabs(dir) > 90.0
-                   ? params.back_dash_rate - (params.back_dash_rate - params.side_dash_rate) *
-                                                 (1.0 - (raw - 90.0) / 90.0)
-                   : params.side_dash_rate + (1.0 - params.side_dash_rate) * (1.0 - raw / 90.0);
-    dir_rate = Clamp(dir_rate, 0.0, 1.0);
+    dir_rate = rcss::DashDirRate(params, dir);
   } else {
     dir = 0.0;
   }
@@ -217,7 +213,7 @@ void ApplyPendingDash(const Params& params, Rng& rng, Player& p) {
   auto leg_accel = [&](double consumed) {
     const double pw =
         Clamp(back ? -consumed : 2.0 * consumed, params.min_dash_power, params.max_dash_power);
-    const double mag = std::fabs(p.effort * pw * dir_rate * params.dash_power_rate) / slowness;
+    const double mag = rcss::DashAccel(params, pw, p.effort, dir_rate) / slowness;
     return pw < 0.0 ? u * -mag : u * mag;
   };
   const Vec2 a_left = leg_accel(c_left);
@@ -454,8 +450,8 @@ bool ApplyBody(const Params& params, World& w, int slot, const BodyCommand& cmd,
       const double moment = Clamp(cmd.a, params.minmoment, params.maxmoment);
       const double noise =
           params.player_rand > 0.0 ? w.rng.Uniform(-params.player_rand, params.player_rand) : 0.0;
-      p.body_next =
-          NormalizeDeg(p.body + (1.0 + noise) * moment / (1.0 + params.inertia_moment * p.vel.r()));
+      p.body_next = NormalizeDeg(
+          p.body + rcss::EffectiveTurn((1.0 + noise) * moment, p.vel.r(), params.inertia_moment));
       ++p.counts.turn;
       p.command_done = true;
       return true;
@@ -469,10 +465,9 @@ bool ApplyBody(const Params& params, World& w, int slot, const BodyCommand& cmd,
       if (KicksIgnored(w.play_mode)) return true;
       if (!Kickable(params, w, slot)) return true;  // a miss (offside's referee would see it)
       const Vec2 rpos = w.ball.pos - p.pos;
-      const double dir_diff = std::fabs(NormalizeRad(rpos.th() - Deg2Rad(p.body)));
-      const double dist_ball = rpos.r() - params.player_size - params.ball_size;
-      const double eff = power * params.kick_power_rate *
-                         (1.0 - 0.25 * dir_diff / kPi - 0.25 * dist_ball / params.kickable_margin);
+      const double dir_diff = rcss::KickDirDiff(rpos, p.body);
+      const double dist_ball = rcss::KickDistBall(params, rpos.r());
+      const double eff = rcss::KickAccel(params, power, dir_diff, dist_ball);
       Vec2 accel = Vec2::FromPolar(eff, Deg2Rad(dir) + Deg2Rad(p.body));
       if (params.kick_rand > 0.0) {
         const double pos_rate = 0.5 + 0.25 * (dir_diff / kPi + dist_ball / params.kickable_margin);

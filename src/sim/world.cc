@@ -93,10 +93,10 @@ std::uint64_t Hash(const World& w) {
     h.I(p.goalie_moves);
   }
   h.I(w.ball_catcher);
-  h.I(w.referee.last_toucher);
-  h.I(w.referee.stuck_cycles);
-  h.I(w.referee.drop_timer);
-  h.I(w.referee.after_goal_time);
+  h.I(w.referee.touch.last_toucher);
+  h.I(w.referee.ball_stuck.cycles);
+  h.I(w.referee.free_kick.drop_timer);
+  h.I(w.referee.touch.after_goal_time);
   Rng copy = w.rng;
   h.I(static_cast<std::int64_t>(copy.Next()));
   return h.h;

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "imbbop/model/ball.h"
+#include "imbbop/sim/formulas.h"
 #include "imbbop/sim/rng.h"
 
 namespace imbbop::agent {
@@ -31,6 +32,7 @@ TEST(SkillsTest, PredictBallMatchesTheSimulator) {
   for (int k = 1; k <= 30; ++k) {
     Step(p, w);
     const Vec2 q = PredictBall(p, start, k);
+    EXPECT_EQ(q, rcss::InertiaPoint(start.pos, start.vel, p.ball_decay, k));  // the server's series
     ASSERT_NEAR(q.x, w.ball.pos.x, 1e-9);
     ASSERT_NEAR(q.y, w.ball.pos.y, 1e-9);
   }

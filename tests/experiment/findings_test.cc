@@ -22,8 +22,8 @@ class Synth {
  public:
   Synth(const std::vector<std::string>& strikers, const std::vector<std::string>& goalies,
         int goals, int attempts) {
-    config.strikers = agent::ParseStrategyList(strikers, "striker");
-    config.goalies = agent::ParseStrategyList(goalies, "goalie");
+    config.strikers = agent::ParseStrategyList(strikers, agent::Role::kStriker);
+    config.goalies = agent::ParseStrategyList(goalies, agent::Role::kGoalie);
     for (const auto& s : config.strikers) {
       for (const auto& g : config.goalies) {
         PairingResult p;

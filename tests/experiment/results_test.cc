@@ -36,8 +36,8 @@ using nlohmann::json;
 // 2 strikers x 2 goalies, 5000 cycles each
 StudyConfig SmallConfig(int threads = 2) {
   StudyConfig c;
-  c.strikers = agent::ParseStrategyList({"s1", "s4"}, "striker");
-  c.goalies = agent::ParseStrategyList({"g1", "g2"}, "goalie");
+  c.strikers = agent::ParseStrategyList({"s1", "s4"}, agent::Role::kStriker);
+  c.goalies = agent::ParseStrategyList({"g1", "g2"}, agent::Role::kGoalie);
   c.cycles_per_pairing = 5000;
   c.seed = 7;
   c.threads = threads;
@@ -174,8 +174,8 @@ TEST(Results, JsonComparisonsOfTheStudy) {
 
 TEST(Results, HolmAdjustsWithinEachGoaliesFamily) {
   StudyConfig c;
-  c.strikers = agent::ParseStrategyList({"s1", "s2", "s3"}, "striker");
-  c.goalies = agent::ParseStrategyList({"g1", "g3"}, "goalie");
+  c.strikers = agent::ParseStrategyList({"s1", "s2", "s3"}, agent::Role::kStriker);
+  c.goalies = agent::ParseStrategyList({"g1", "g3"}, agent::Role::kGoalie);
   const StudyResult r =
       Synthetic(c, {{80, 100}, {30, 90}, {60, 100}, {25, 80}, {40, 100}, {5, 95}});
   const std::vector<StrikerComparison> cmp = CompareStrikers(c, r);
@@ -299,8 +299,8 @@ TEST(Results, MarginBinLabelsAndHashHex) {
 
 TEST(Results, JsonHasCausesCalibrationAndTheFingerprint) {
   StudyConfig c;
-  c.strikers = agent::ParseStrategyList({"s1", "s4"}, "striker");
-  c.goalies = agent::ParseStrategyList({"g1", "g2"}, "goalie");
+  c.strikers = agent::ParseStrategyList({"s1", "s4"}, agent::Role::kStriker);
+  c.goalies = agent::ParseStrategyList({"g1", "g2"}, agent::Role::kGoalie);
   const StudyResult r = WithCausesAndCalibration(c);
   const json j = json::parse(StudyJson(c, r, Meta()));
   for (std::size_t i = 0; i < r.cells.size(); ++i) {
@@ -344,8 +344,8 @@ TEST(Results, JsonHasCausesCalibrationAndTheFingerprint) {
 
 TEST(Results, CauseAndCalibrationTablesAsText) {
   StudyConfig c;
-  c.strikers = agent::ParseStrategyList({"s1", "s4"}, "striker");
-  c.goalies = agent::ParseStrategyList({"g1", "g2"}, "goalie");
+  c.strikers = agent::ParseStrategyList({"s1", "s4"}, agent::Role::kStriker);
+  c.goalies = agent::ParseStrategyList({"g1", "g2"}, agent::Role::kGoalie);
   const StudyResult r = WithCausesAndCalibration(c);
   const std::vector<std::string> causes = Lines(CauseTable(c, r));
   ASSERT_EQ(causes.size(), 5u);
@@ -374,8 +374,8 @@ TEST(Results, CauseAndCalibrationTablesAsText) {
 
 TEST(Results, CsvQuotesLabelsWithCommas) {
   StudyConfig c;
-  c.strikers = agent::ParseStrategyList({"imbbop(margin=0.5,steal=4)"}, "striker");
-  c.goalies = agent::ParseStrategyList({"g1"}, "goalie");
+  c.strikers = agent::ParseStrategyList({"imbbop(margin=0.5,steal=4)"}, agent::Role::kStriker);
+  c.goalies = agent::ParseStrategyList({"g1"}, agent::Role::kGoalie);
   const std::vector<std::string> lines = Lines(StudyCsv(Synthetic(c, {{1, 2}})));
   ASSERT_EQ(lines.size(), 2u);
   EXPECT_EQ(lines[1].rfind("\"imbbop(margin=0.5,steal=4)\",g1,1000,2,1,1,0,0,0.5,", 0), 0u)

@@ -16,10 +16,10 @@ namespace imbbop::experiment {
 namespace {
 
 agent::StrategySpec S(const char* s) {
-  return agent::ParseStrategy(s, "striker");
+  return agent::ParseStrategy(s, agent::Role::kStriker);
 }
 agent::StrategySpec G(const char* g) {
-  return agent::ParseStrategy(g, "goalie");
+  return agent::ParseStrategy(g, agent::Role::kGoalie);
 }
 
 TEST(TrialsTest, RecordsAddUpToThePairing) {

@@ -1,8 +1,12 @@
 // Ball travel and kick speed models against the simulator they idealise.
 #include "imbbop/model/ball.h"
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
+#include "imbbop/model/kick.h"
+#include "imbbop/sim/formulas.h"
 #include "imbbop/sim/rng.h"
 #include "imbbop/sim/step.h"
 
@@ -115,6 +119,31 @@ TEST(BallModelTest, NotKickableMeansNoKick) {
   EXPECT_NEAR(MaxKickAccel(p, {0, 0}, 0.0, {0.385, 0.0}), 2.7, 1e-12);
   // behind the player the kick is weaker (dir_diff penalty)
   EXPECT_LT(MaxKickAccel(p, {0, 0}, 0.0, {-0.385, 0.0}), 2.7 * 0.76);
+}
+
+TEST(BallModelTest, TheModelsUseTheServersFormulas) {
+  for (const Params& p : {Params::Rcss19(), Params::Era1999()}) {
+    const Vec2 me{3.0, -2.0};
+    for (const double body : {0.0, 70.0, -150.0}) {
+      for (const Vec2 rel : {Vec2{0.5, 0.1}, Vec2{-0.3, 0.6}, Vec2{0.0, -0.9}}) {
+        const double dd = rcss::KickDirDiff(rel, body);
+        const double dist = std::max(0.0, rcss::KickDistBall(p, rel.r()));
+        // the ball model's maximum kick is the server's
+        EXPECT_EQ(MaxKickAccel(p, me, body, me + rel),
+                  rcss::MaxKickAccel(p, rcss::KickDirDiff(me + rel - me, body),
+                                     std::max(0.0, rcss::KickDistBall(p, (me + rel - me).r()))));
+        // the planner's (dir_diff from acos) agrees to rounding
+        EXPECT_NEAR(KickAccelMax(p, rel, Vec2::FromPolarDeg(1.0, body)),
+                    rcss::MaxKickAccel(p, dd, dist), 1e-9);
+      }
+    }
+    // the ball travel tables are the inertia series
+    const BallTravel t(p.ball_decay);
+    for (const int n : {0, 1, 5, 40, 300}) {
+      EXPECT_EQ(BallDistance(p, 2.0, n), rcss::InertiaDistance(2.0, p.ball_decay, n));
+      EXPECT_NEAR(t.Distance(2.0, n), rcss::InertiaDistance(2.0, p.ball_decay, n), 1e-9);
+    }
+  }
 }
 
 }  // namespace

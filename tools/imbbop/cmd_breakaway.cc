@@ -88,10 +88,10 @@ struct Plan {
 // --- --list ----------------------------------------------------------------------------------
 
 // the role of a strategy string's strategy ("" if it names none)
-std::string RoleOf(std::string_view spec) {
+std::string_view RoleOf(std::string_view spec) {
   const std::string_view name = spec.substr(0, spec.find('('));
   for (const agent::StrategyInfo& i : agent::Strategies()) {
-    if (i.name == name) return i.role;
+    if (i.name == name) return agent::RoleName(i.role);
   }
   return {};
 }
@@ -101,7 +101,7 @@ void PrintList() {
   std::size_t name_w = 0, role_w = 0, param_w = 0, def_w = 0, range_w = 0;
   for (const agent::StrategyInfo& i : all) {
     name_w = std::max(name_w, i.name.size());
-    role_w = std::max(role_w, i.role.size());
+    role_w = std::max(role_w, agent::RoleName(i.role).size());
     for (const agent::ParamSpec& p : i.params) {
       param_w = std::max(param_w, p.name.size());
       def_w = std::max(def_w, fmt::format("{}", p.default_value).size());
@@ -110,7 +110,7 @@ void PrintList() {
   }
   fmt::print("Strategies (name, role, description; parameters: name, default, range, meaning):\n");
   for (const agent::StrategyInfo& i : all) {
-    fmt::print("  {:<{}}  {:<{}}  {}\n", i.name, name_w, i.role, role_w, i.doc);
+    fmt::print("  {:<{}}  {:<{}}  {}\n", i.name, name_w, agent::RoleName(i.role), role_w, i.doc);
     if (i.params.empty()) fmt::print("      (no parameters)\n");
     for (const agent::ParamSpec& p : i.params) {
       fmt::print("      {:<{}}  default {:<{}}  range {:<{}}  {}\n", p.name, param_w,
@@ -155,7 +155,7 @@ std::string CanonicalCommand(const Plan& p, const SimOptions& sim) {
 }
 
 std::vector<agent::StrategySpec> ParseList(const char* opt, const std::vector<std::string>& items,
-                                           std::string_view role) {
+                                           agent::Role role) {
   std::vector<agent::StrategySpec> specs;
   try {
     specs = agent::ParseStrategyList(items, role);
@@ -209,8 +209,8 @@ Plan Validate(const BreakawayArgs& a) {
   const std::uint64_t seed = *parsed_seed;
 
   experiment::StudyConfig& c = p.config;
-  c.strikers = ParseList("--striker", a.strikers, "striker");
-  c.goalies = ParseList("--goalie", a.goalies, "goalie");
+  c.strikers = ParseList("--striker", a.strikers, agent::Role::kStriker);
+  c.goalies = ParseList("--goalie", a.goalies, agent::Role::kGoalie);
   // the whole study's work: at most kMaxTotalCycles (each factor is bounded, so no overflow)
   const std::int64_t pairings = static_cast<std::int64_t>(c.strikers.size() * c.goalies.size());
   if (a.cycles > limits::kMaxTotalCycles / std::max<std::int64_t>(1, pairings)) {

@@ -185,8 +185,8 @@ void AddReproduce(CLI::App& app) {
                fmt::join(applied, ", "), *threads);
     std::fflush(stdout);
 
-    const auto strikers = agent::ParseStrategyList({"all"}, "striker");
-    const auto goalies = agent::ParseStrategyList({"all"}, "goalie");
+    const auto strikers = agent::ParseStrategyList({"all"}, agent::Role::kStriker);
+    const auto goalies = agent::ParseStrategyList({"all"}, agent::Role::kGoalie);
     std::vector<Study> studies;
     std::vector<std::int64_t> budgets = {*cycles};
     if (*scale > 1) budgets.push_back(*cycles * *scale);
@@ -219,7 +219,7 @@ void AddReproduce(CLI::App& app) {
       s.config.params = params[0];
       for (const int d : {5, 9, 13, 17, 21, 25, 29}) {
         s.config.strikers.push_back(
-            agent::ParseStrategy(fmt::format("distance(d={})", d), "striker"));
+            agent::ParseStrategy(fmt::format("distance(d={})", d), agent::Role::kStriker));
       }
       s.config.goalies = goalies;
       s.config.cycles_per_pairing = budgets.back();
@@ -237,7 +237,7 @@ void AddReproduce(CLI::App& app) {
       s.name = fmt::format("{}_{}_margin_steal_sweep", (*profiles)[0], *sweep_cycles);
       s.config.params = params[0];
       s.config.strikers =
-          agent::ParseStrategyList({"imbbop(margin=-3:3:1,steal=2:12:2)"}, "striker");
+          agent::ParseStrategyList({"imbbop(margin=-3:3:1,steal=2:12:2)"}, agent::Role::kStriker);
       s.config.goalies = goalies;
       s.config.cycles_per_pairing = *sweep_cycles;
       s.config.seed = *seed + 2;

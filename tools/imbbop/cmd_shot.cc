@@ -1,16 +1,11 @@
 // imbbop shot: the ideal goalie model for one situation near the goal (the paper's "When to
 // Shoot", "When to Pass Near the Goal", "Breakaways" and "Cycles to Steal"), as readable text,
 // JSON, or a picture (SVG, or PNG through python3 + matplotlib).
-#include <sys/wait.h>
-#include <unistd.h>
-
-#include <algorithm>
 #include <array>
 #include <cctype>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
-#include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -30,7 +25,11 @@
 
 #include "checks.h"
 #include "commands.h"
+#include "imbbop/draw/shot_picture.h"
+#include "imbbop/draw/svg.h"
 #include "imbbop/geom/vec2.h"
+#include "imbbop/io/explain_json.h"
+#include "imbbop/io/report_text.h"
 #include "imbbop/model/ball.h"
 #include "imbbop/model/breakaway.h"
 #include "imbbop/model/estimate.h"
@@ -41,7 +40,6 @@
 #include "imbbop/sim/play_mode.h"
 #include "python.h"
 #include "sim_options.h"
-#include "svg.h"
 
 namespace imbbop::cli {
 namespace {
@@ -262,18 +260,12 @@ Outcome Evaluate(const Situation& s) {
 
 // cycles: whole numbers without decimals, infinity as "never"
 std::string Cycles(double c) {
-  if (!std::isfinite(c)) return "never";
-  if (c == 0.0) return "0";  // and -0
-  if (c == std::floor(c)) return fmt::format("{:.0f}", c);
-  return fmt::format("{:.2f}", c);
+  return io::CyclesText(c);
 }
 
-double Tidy(double v) {
-  return std::fabs(v) < 0.005 ? 0.0 : v;
-}
-
+// a position (m) as "(x, y)"
 std::string Pos(Vec2 p) {
-  return fmt::format("({:.2f}, {:.2f})", Tidy(p.x), Tidy(p.y));
+  return io::PositionText(p);
 }
 
 std::string YesNo(bool b) {
@@ -388,53 +380,13 @@ void PrintText(const Situation& s, const Outcome& o, const std::string& picture)
 
 // --- json ------------------------------------------------------------------------------------
 
-json J(Vec2 p) {
-  return json::array({p.x, p.y});
-}
-
-json JCycles(double c) {
-  if (c == 0.0) c = 0.0;  // no -0 in the output
-  return std::isfinite(c) ? json(c) : json(nullptr);
-}
-
-json JShot(const model::ShotEval& e) {
-  json cands = json::array();
-  for (int i = 0; i < 2; ++i) {
-    const model::ShotExplain& c = e.candidates[i];
-    cands.push_back({{"target", J(c.target)},
-                     {"goalie_best_case", J(c.goalie)},
-                     {"path_distance_m", c.path_distance},
-                     {"blocking_point", J(c.blocking_point)},
-                     {"T_cycles", JCycles(c.ball_to_goalie_cycles)},
-                     {"t_cycles", JCycles(c.goalie_to_ball_cycles)},
-                     {"shot_margin_cycles", JCycles(c.shot_margin())},
-                     {"reaches_target", c.reaches_target},
-                     {"chosen", i == e.chosen}});
-  }
-  return {{"candidates", std::move(cands)},
-          {"chosen", e.chosen},
-          {"shot_target", J(e.best().target)},
-          {"shot_margin_cycles", JCycles(e.shot_margin())},
-          {"unstoppable", e.unstoppable()}};
-}
-
 json ToJson(const Situation& s, const Outcome& o, const std::string& picture) {
   json mates = json::array();
-  for (const Vec2 t : s.teammates) mates.push_back(J(t));
+  for (const Vec2 t : s.teammates) mates.push_back(io::PointJson(t));
   json better = json::array();
   for (std::size_t i = 0; i < o.better.size(); ++i) {
-    const model::BetterShotExplain& b = o.better[i];
-    better.push_back({{"teammate", i + 1},
-                      {"position", J(s.teammates[i])},
-                      {"teammate_shot", JShot(b.teammate)},
-                      {"holder_advantage_cycles", JCycles(b.holder_advantage)},
-                      {"teammate_advantage_cycles", JCycles(b.teammate_advantage)},
-                      {"teammate_beats_goalie", b.teammate_beats_goalie},
-                      {"exceeds_threshold", b.exceeds_threshold},
-                      {"better_shot", b.better_shot()}});
+    better.push_back(io::BetterShotJson(o.better[i], static_cast<int>(i) + 1, s.teammates[i]));
   }
-  const model::StealExplain& st = o.steal;
-  const model::BreakawayExplain& br = o.breakaway;
   json j = {
       {"params",
        {{"profile", s.profile},
@@ -451,32 +403,16 @@ json ToJson(const Situation& s, const Outcome& o, const std::string& picture) {
         {"goalie_uncertainty_m", s.holder.goalie.Uncertainty(s.params.player_speed_max)},
         {"target_inset_m", s.options.target_inset},
         {"better_shot_threshold_cycles", s.threshold}}},
-      {"ball", J(s.holder.ball)},
-      {"shooter", J(s.shooter)},
-      {"goalie", J(s.holder.goalie.pos)},
+      {"ball", io::PointJson(s.holder.ball)},
+      {"shooter", io::PointJson(s.shooter)},
+      {"goalie", io::PointJson(s.holder.goalie.pos)},
       {"teammates", std::move(mates)},
-      {"shot", JShot(o.shot)},
+      {"shot", io::ShotEvalJson(o.shot)},
       {"verdict", Verdict(o.shot)},
       {"better_shot", std::move(better)},
       {"best_pass_teammate", o.best_pass >= 0 ? json(o.best_pass + 1) : json(nullptr)},
-      {"cycles_to_steal",
-       {{"goalie_best_case", J(st.opponent)},
-        {"steal_point", J(st.steal_point)},
-        {"distance_m", st.distance},
-        {"holder_in_way", st.holder_in_way},
-        {"run_cycles", JCycles(st.run_cycles)},
-        {"t_cycles", JCycles(st.cycles_to_steal)},
-        {"T_cycles", JCycles(st.kick_away_cycles)},
-        {"margin_cycles", JCycles(st.margin())},
-        {"can_dribble", st.can_dribble}}},
-      {"breakaway",
-       {{"controlling_teammate",
-         br.controlling_teammate >= 0 ? json(br.controlling_teammate) : json(nullptr)},
-        {"goalie_controls", br.controlling_opponent >= 0},
-        {"opponents_in_cone", br.opponents_in_cone},
-        {"our_breakaway", br.breakaway()},
-        {"cone_vertex", J(o.cone.vertex)},
-        {"cone_half_angle_deg", Rad2Deg(o.cone.half_angle())}}},
+      {"cycles_to_steal", io::StealJson(o.steal, "goalie")},
+      {"breakaway", io::BreakawayJson(o.breakaway, o.cone, "goalie")},
   };
   j["picture"] = picture.empty() ? json(nullptr) : json(picture);
   return j;
@@ -484,333 +420,25 @@ json ToJson(const Situation& s, const Outcome& o, const std::string& picture) {
 
 // --- picture ---------------------------------------------------------------------------------
 
-// pixels per metre, and the panels beside and below the field
-constexpr double kScale = 10.0;
-constexpr double kLegendWidth = 320.0;
-constexpr double kCaptionHeight = 62.0;
-
-// where the field lies in the picture
-struct Frame {
-  double xmin = 0.0;
-  double ymin = -kMaxY;
-  svg::Point P(Vec2 v) const { return {(v.x - xmin) * kScale, (v.y - ymin) * kScale}; }
-  static double L(double m) { return m * kScale; }
-};
-
-svg::Style Stroke(std::string colour, double width, std::vector<double> dash = {}) {
-  svg::Style s;
-  s.stroke = std::move(colour);
-  s.stroke_width = width;
-  s.dash = std::move(dash);
-  return s;
-}
-
-svg::Style Fill(std::string colour, double opacity = 1.0, std::string stroke = "none",
-                double width = 1.0) {
-  svg::Style s;
-  s.fill = std::move(colour);
-  s.fill_opacity = opacity;
-  s.stroke = std::move(stroke);
-  s.stroke_width = width;
-  return s;
-}
-
-svg::TextStyle Font(double size, std::string colour = "#222222", bool bold = false,
-                    std::string anchor = "start") {
-  svg::TextStyle t;
-  t.size = size;
-  t.fill = std::move(colour);
-  t.bold = bold;
-  t.anchor = std::move(anchor);
-  return t;
-}
-
-// an arc of radius r (m) around c from angle a0 to a1 (rad), as a polyline
-std::vector<svg::Point> Arc(const Frame& f, Vec2 c, double r, double a0, double a1) {
-  std::vector<svg::Point> pts;
-  constexpr int kSteps = 48;
-  for (int i = 0; i <= kSteps; ++i) {
-    const double a = a0 + (a1 - a0) * i / kSteps;
-    pts.push_back(f.P(c + Vec2::FromPolar(r, a)));
-  }
-  return pts;
-}
-
-void Cross(svg::Drawing& d, svg::Point p, double size, const std::string& colour) {
-  d.Line({p.x - size, p.y - size}, {p.x + size, p.y + size}, Stroke(colour, 2.5));
-  d.Line({p.x - size, p.y + size}, {p.x + size, p.y - size}, Stroke(colour, 2.5));
-}
-
-// colours
-constexpr std::string_view kGrass = "#4c9a4c";
-constexpr std::string_view kMargin = "#3f8440";
-constexpr std::string_view kChosen = "#ffd400";
-constexpr std::string_view kOther = "#ffffff";
-constexpr std::string_view kBlock = "#d62728";
-constexpr std::string_view kBlockOther = "#ff9896";
-constexpr std::string_view kGoalie = "#d62728";
-constexpr std::string_view kUnseen = "#ff7f0e";
-constexpr std::string_view kHolder = "#1f4fd6";
-constexpr std::string_view kMate = "#00bcd4";
-constexpr std::string_view kCone = "#fff176";
-
-svg::Drawing Draw(const Situation& s, const Outcome& o) {
-  const int sign = Sign(s.options.attacking);
-  const double gx = GoalX(s);
-  // the attacked half, widened to show everyone
-  std::vector<Vec2> people = {s.holder.ball, s.shooter, s.holder.goalie.pos};
-  people.insert(people.end(), s.teammates.begin(), s.teammates.end());
-  double lo = sign > 0 ? -3.0 : -kMaxX;
-  double hi = sign > 0 ? kMaxX : 3.0;
-  for (const Vec2 p : people) {
-    if (sign > 0) lo = std::min(lo, p.x - 3.0);
-    if (sign < 0) hi = std::max(hi, p.x + 3.0);
-  }
-  lo = std::max(lo, -kMaxX);
-  hi = std::min(hi, kMaxX);
-  Frame f;
-  f.xmin = lo;
-  const double field_w = Frame::L(hi - lo);
-  const double field_h = Frame::L(2 * kMaxY);
-  svg::Drawing d(field_w + kLegendWidth, field_h + kCaptionHeight);
-  const double hl = Params::kPitchLength / 2;
-  const double hw = Params::kPitchWidth / 2;
-  const std::string white = "#ffffff";
-
-  // pitch
-  d.Rect({0, 0}, field_w, field_h, Fill(std::string(kMargin)));
-  const svg::Point tl = f.P({-hl, -hw});
-  d.Rect(tl, Frame::L(2 * hl), Frame::L(2 * hw), Fill(std::string(kGrass), 1.0, white, 2.0));
-  d.Line(f.P({0, -hw}), f.P({0, hw}), Stroke(white, 2.0));
-  d.Polyline(Arc(f, {0, 0}, Params::kCenterCircleRadius, 0, 2 * kPi), Stroke(white, 2.0));
-  d.Circle(f.P({0, 0}), 2.5, Fill(white));
-  const auto area = [&](double len, double width) {
-    const double x0 = sign > 0 ? gx - len : gx;
-    d.Rect(f.P({x0, -width / 2}), Frame::L(len), Frame::L(width), Stroke(white, 2.0));
-  };
-  area(Params::kPenaltyAreaLength, Params::kPenaltyAreaWidth);
-  area(Params::kGoalAreaLength, Params::kGoalAreaWidth);
-  const Vec2 spot{gx - sign * 11.0, 0.0};
-  d.Circle(f.P(spot), 2.5, Fill(white));
-  const double arc_half = std::acos((Params::kPenaltyAreaLength - 11.0) / 9.15);
-  const double arc_mid = sign > 0 ? kPi : 0.0;
-  d.Polyline(Arc(f, spot, 9.15, arc_mid - arc_half, arc_mid + arc_half), Stroke(white, 2.0));
-  // goal and posts
-  const double half_goal = s.params.goal_width / 2;
-  const double goal_x0 = sign > 0 ? gx : gx - Params::kGoalDepth;
-  d.Rect(f.P({goal_x0, -half_goal}), Frame::L(Params::kGoalDepth), Frame::L(2 * half_goal),
-         Fill("#e6e6e6", 1.0, "#333333", 1.5));
-  for (const double py : {-half_goal, half_goal}) {
-    d.Circle(f.P({gx, py}), std::max(Frame::L(Params::kGoalPostRadius), 4.0),
-             Fill("#ffffff", 1.0, "#222222", 1.5));
-  }
-
-  // breakaway cone
-  {
-    const model::BreakawayCone& c = o.cone;
-    const Vec2 axis = c.goal - c.vertex;
-    const double len = axis.r();
-    if (len > 0.0) {
-      const Vec2 u = axis / len;
-      const Vec2 n{-u.y, u.x};
-      const double w = len * std::tan(c.half_angle());
-      svg::Style st = Fill(std::string(kCone), 0.35, "#e0b800", 1.5);
-      d.Polygon({f.P(c.vertex), f.P(c.goal + n * w), f.P(c.goal - n * w)}, st);
-    }
-  }
-
-  // teammates' ideal shots
-  for (std::size_t i = 0; i < o.better.size(); ++i) {
-    const bool best = static_cast<int>(i) == o.best_pass;
-    d.Line(f.P(s.teammates[i]), f.P(o.better[i].teammate.best().target),
-           Stroke(std::string(kMate), best ? 3.0 : 2.0,
-                  best ? std::vector<double>{} : std::vector<double>{7, 4}));
-  }
-
-  // the holder's two candidate paths, the chosen one highlighted
-  const model::ShotEval& e = o.shot;
-  const model::ShotExplain& other = e.candidates[1 - e.chosen];
-  const model::ShotExplain& best = e.best();
-  {
-    svg::Style st = Stroke(std::string(kOther), 2.0, {8, 5});
-    st.stroke_opacity = 0.85;
-    d.Line(f.P(s.holder.ball), f.P(other.target), st);
-  }
-  d.Line(f.P(s.holder.ball), f.P(best.target), Stroke(std::string(kChosen), 4.0));
-
-  // goalie: uncertainty disc, reach, runs to the blocking points
-  const Vec2 g = s.holder.goalie.pos;
-  const double unc = s.holder.goalie.Uncertainty(s.params.player_speed_max);
-  if (unc > 0.0) {
-    d.Circle(f.P(g), Frame::L(unc), Fill(std::string(kUnseen), 0.22, std::string(kUnseen), 1.5));
-  }
-  d.Circle(f.P(best.goalie), Frame::L(s.reach), Fill("#ff4d4d", 0.25, std::string(kGoalie), 1.5));
-  d.Line(f.P(other.goalie), f.P(other.blocking_point),
-         Stroke(std::string(kBlockOther), 1.5, {3, 3}));
-  d.Line(f.P(best.goalie), f.P(best.blocking_point), Stroke(std::string(kBlock), 2.0, {3, 3}));
-  Cross(d, f.P(other.blocking_point), 5.0, std::string(kBlockOther));
-  Cross(d, f.P(best.blocking_point), 6.0, std::string(kBlock));
-  if (unc > 0.0 && !(best.goalie == g)) {
-    d.Circle(f.P(best.goalie), 5.0, Stroke(std::string(kGoalie), 2.0));
-  }
-
-  // players and ball
-  const double pr = 7.0;
-  for (std::size_t i = 0; i < s.teammates.size(); ++i) {
-    const svg::Point p = f.P(s.teammates[i]);
-    d.Circle(p, pr, Fill(std::string(kMate), 1.0, "#00424d", 1.5));
-    d.Text({p.x, p.y + 4.0}, fmt::format("{}", i + 1), Font(11, "#00242a", true, "middle"));
-  }
-  d.Circle(f.P(s.shooter), pr, Fill(std::string(kHolder), 1.0, white, 1.5));
-  d.Circle(f.P(g), pr, Fill(std::string(kGoalie), 1.0, white, 1.5));
-  d.Text({f.P(g).x, f.P(g).y + 4.0}, "G", Font(10, white, true, "middle"));
-  d.Circle(f.P(s.holder.ball), 3.5, Fill(white, 1.0, "#000000", 1.2));
-  for (const model::ShotExplain* c : {&other, &best}) {
-    const svg::Point p = f.P(c->target);
-    d.Circle(p, 3.0, Fill(c == &best ? std::string(kChosen) : white, 1.0, "#333333", 1.0));
-  }
-  {
-    const svg::Point p = f.P(best.target);
-    const double below = best.target.y >= 0 ? 18.0 : -10.0;
-    d.Text({p.x - sign * 8.0, p.y + below}, "shot-target",
-           Font(12, "#ffffff", true, sign > 0 ? "end" : "start"));
-  }
-
-  // legend panel
-  const double lx = field_w;
-  d.Rect({lx, 0}, kLegendWidth, field_h, Fill("#ffffff", 1.0, "#bbbbbb", 1.0));
-  double y = 28.0;
-  d.Text({lx + 14, y}, "imbbop shot", Font(17, "#111111", true));
-  y += 20;
-  d.Text({lx + 14, y},
-         fmt::format("profile {}, rule {}, bound {}", s.profile, s.rule_name, s.bound_name),
-         Font(11, "#444444"));
-  y += 16;
-  d.Text({lx + 14, y},
-         fmt::format("speed {:.2f} m/cycle, {} kick{}, reach {:.2f} m", s.holder.speed,
-                     s.holder.kick_cycles, s.holder.kick_cycles == 1 ? "" : "s", s.reach),
-         Font(11, "#444444"));
-  y += 26;
-  d.Text({lx + 14, y}, "legend", Font(13, "#111111", true));
-  y += 8;
-  const double sx = lx + 16;  // symbol column
-  const double tx = lx + 58;  // text column
-  const auto entry = [&](std::string text, auto&& symbol) {
-    y += 22;
-    symbol(svg::Point{sx, y - 4});
-    d.Text({tx, y}, std::move(text), Font(12));
-  };
-  entry("ball holder (shooter)", [&](svg::Point p) {
-    d.Circle({p.x + 16, p.y}, pr, Fill(std::string(kHolder), 1.0, "#ffffff", 1.5));
-  });
-  entry("ball", [&](svg::Point p) {
-    d.Circle({p.x + 16, p.y}, 3.5, Fill("#ffffff", 1.0, "#000000", 1.2));
-  });
-  entry("goalie (G)", [&](svg::Point p) {
-    d.Circle({p.x + 16, p.y}, pr, Fill(std::string(kGoalie), 1.0, "#ffffff", 1.5));
-  });
-  entry(fmt::format("goalie reach ({:.2f} m)", s.reach), [&](svg::Point p) {
-    d.Circle({p.x + 16, p.y}, 8.0, Fill("#ff4d4d", 0.25, std::string(kGoalie), 1.5));
-  });
-  if (unc > 0.0) {
-    entry(fmt::format("goalie uncertainty ({} cycle{} unseen)", s.holder.goalie.unseen_cycles,
-                      s.holder.goalie.unseen_cycles == 1 ? "" : "s"),
-          [&](svg::Point p) {
-            d.Circle({p.x + 16, p.y}, 8.0,
-                     Fill(std::string(kUnseen), 0.22, std::string(kUnseen), 1.5));
-          });
-  }
-  if (unc > 0.0) {
-    entry("goalie at its best case", [&](svg::Point p) {
-      d.Circle({p.x + 16, p.y}, 5.0, Stroke(std::string(kGoalie), 2.0));
-    });
-  }
-  if (!s.teammates.empty()) {
-    entry("teammate", [&](svg::Point p) {
-      d.Circle({p.x + 16, p.y}, pr, Fill(std::string(kMate), 1.0, "#00424d", 1.5));
-    });
-  }
-  entry("shot path to the shot-target", [&](svg::Point p) {
-    d.Line({p.x, p.y}, {p.x + 32, p.y}, Stroke(std::string(kChosen), 4.0));
-  });
-  entry("path to the other target", [&](svg::Point p) {
-    d.Rect({p.x - 2, p.y - 6}, 36, 12, Fill(std::string(kGrass)));
-    d.Line({p.x, p.y}, {p.x + 32, p.y}, Stroke(std::string(kOther), 2.0, {8, 5}));
-  });
-  entry("blocking point (shot-target / other)", [&](svg::Point p) {
-    Cross(d, {p.x + 8, p.y}, 5.0, std::string(kBlock));
-    Cross(d, {p.x + 25, p.y}, 4.0, std::string(kBlockOther));
-  });
-  entry("goalie's run to the blocking point", [&](svg::Point p) {
-    d.Line({p.x, p.y}, {p.x + 32, p.y}, Stroke(std::string(kBlock), 2.0, {3, 3}));
-  });
-  if (!s.teammates.empty()) {
-    entry("teammate's ideal shot", [&](svg::Point p) {
-      d.Line({p.x, p.y}, {p.x + 32, p.y}, Stroke(std::string(kMate), 2.0, {7, 4}));
-    });
-    if (o.best_pass >= 0) {
-      entry("pass: teammate with better-shot", [&](svg::Point p) {
-        d.Line({p.x, p.y}, {p.x + 32, p.y}, Stroke(std::string(kMate), 3.0));
-      });
-    }
-  }
-  entry("breakaway cone", [&](svg::Point p) {
-    d.Polygon({{p.x, p.y}, {p.x + 32, p.y - 7}, {p.x + 32, p.y + 7}},
-              Fill(std::string(kCone), 0.6, "#e0b800", 1.5));
-  });
-
-  // results
-  y += 34;
-  d.Text({lx + 14, y}, "shot-margin = T - t (cycles)", Font(13, "#111111", true));
-  for (int i = 0; i < 2; ++i) {
-    const model::ShotExplain& c = e.candidates[i];
-    y += 19;
-    d.Text({lx + 14, y},
-           fmt::format("{} post: T {}, t {}, margin {}{}", i == 0 ? "-y" : "+y",
-                       Cycles(c.ball_to_goalie_cycles), Cycles(c.goalie_to_ball_cycles),
-                       Cycles(c.shot_margin()), i == e.chosen ? "  (shot-target)" : ""),
-           Font(12, "#222222", i == e.chosen));
-  }
-  y += 19;
-  d.Text({lx + 14, y},
-         e.unstoppable() ? "unstoppable by the ideal goalie" : "the ideal goalie can stop it",
-         Font(12, e.unstoppable() ? "#1a7f1a" : "#b22222", true));
-  for (std::size_t i = 0; i < o.better.size(); ++i) {
-    const model::BetterShotExplain& b = o.better[i];
-    y += 19;
-    d.Text({lx + 14, y},
-           fmt::format("teammate {}: margin {}, better-shot {}", i + 1,
-                       Cycles(b.teammate.shot_margin()), b.better_shot() ? "yes" : "no"),
-           Font(12));
-  }
-  y += 19;
-  d.Text({lx + 14, y},
-         fmt::format("cycles-to-steal {} (T {}): {}", Cycles(o.steal.cycles_to_steal),
-                     Cycles(o.steal.kick_away_cycles),
-                     o.steal.can_dribble ? "can dribble" : "cannot dribble"),
-         Font(12));
-  y += 19;
-  d.Text({lx + 14, y},
-         fmt::format("our-breakaway: {} ({} opponent{} in the cone)",
-                     o.breakaway.breakaway() ? "yes" : "no", o.breakaway.opponents_in_cone,
-                     o.breakaway.opponents_in_cone == 1 ? "" : "s"),
-         Font(12));
-
-  // caption
-  d.Rect({0, field_h}, field_w + kLegendWidth, kCaptionHeight,
-         Fill("#f4f4f4", 1.0, "#bbbbbb", 1.0));
-  d.Text({12, field_h + 24},
-         fmt::format("shot at {} from {}: shot-margin {} (T {}, t {}): {}", Pos(best.target),
-                     Pos(s.holder.ball), Cycles(best.shot_margin()),
-                     Cycles(best.ball_to_goalie_cycles), Cycles(best.goalie_to_ball_cycles),
-                     e.unstoppable() ? "unstoppable" : "stoppable"),
-         Font(13, "#111111", true));
-  d.Text({12, field_h + 46},
-         fmt::format("other target {}: shot-margin {}.  Smaller margin = better shot; "
-                     "< 0: the ideal goalie cannot stop it.",
-                     Pos(other.target), Cycles(other.shot_margin())),
-         Font(12, "#333333"));
-  return d;
+// what the picture shows
+draw::ShotScene Scene(const Situation& s, const Outcome& o) {
+  draw::ShotScene sc;
+  sc.params = s.params;
+  sc.holder = s.holder;
+  sc.attacking = s.options.attacking;
+  sc.shooter = s.shooter;
+  sc.teammates = s.teammates;
+  sc.reach = s.reach;
+  sc.profile = s.profile;
+  sc.rule = s.rule_name;
+  sc.bound = s.bound_name;
+  sc.shot = o.shot;
+  sc.better = o.better;
+  sc.best_pass = o.best_pass;
+  sc.steal = o.steal;
+  sc.breakaway = o.breakaway;
+  sc.cone = o.cone;
+  return sc;
 }
 
 void WriteText(const std::string& path, std::string_view text, const std::string& shown) {
@@ -834,11 +462,11 @@ void Publish(const std::string& tmp, const std::string& path) {
 }
 
 // draws d into the PNG file tmp with python3 + matplotlib (the geometry as JSON on stdin)
-void RenderPng(const svg::Drawing& d, const std::string& tmp, const std::string& shown) {
+void RenderPng(const draw::Drawing& d, const std::string& tmp, const std::string& shown) {
   nlohmann::json data = d.ToJson();
   data["out"] = tmp;
   std::string error;
-  if (!RunPython(svg::MatplotlibScript(), {}, data.dump(), &error)) {
+  if (!RunPython(draw::MatplotlibScript(), {}, data.dump(), &error)) {
     throw InputError(
         fmt::format("--picture '{}': a PNG needs python3 with matplotlib: {} (or "
                     "write .svg)",
@@ -848,11 +476,11 @@ void RenderPng(const svg::Drawing& d, const std::string& tmp, const std::string&
 
 // writes the picture to path.tmp, then renames it to path
 void WritePicture(const Situation& s, const Outcome& o, const std::string& path) {
-  const svg::Drawing d = Draw(s, o);
+  const draw::Drawing d = draw::DrawShot(Scene(s, o));
   const std::string tmp = path + ".tmp";
   try {
     if (Extension(path) == "svg") {
-      WriteText(tmp, d.ToSvg("imbbop shot: the ideal goalie model"), path);
+      WriteText(tmp, d.ToSvg(draw::kShotTitle), path);
     } else {
       WriteText(tmp, "", path);  // can the file be written at all?
       RenderPng(d, tmp, path);

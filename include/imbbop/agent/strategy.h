@@ -1,5 +1,7 @@
 // Strategies: agents that turn a Belief into commands, found by name in a registry and built
-// from strings such as "imbbop(margin=1,steal=6)", "runout(at=24)" or the paper's aliases.
+// from strings such as "imbbop(margin=1,steal=6)", "runout(at=24)" or the paper's aliases. Each
+// strategy registers itself, its role and its aliases from its own file (src/agent/strategies.h,
+// README "Adding a strategy").
 #pragma once
 
 #include <map>
@@ -16,22 +18,23 @@
 
 namespace imbbop::agent {
 
+// The role a strategy plays. Only kStriker and kGoalie have strategies today (the breakaway);
+// kDefender, kMidfielder and kForward are the field roles of the teams to come, not yet used.
+// New roles go at the end, with their name in RoleName.
+enum class Role { kStriker, kGoalie, kDefender, kMidfielder, kForward };
+
+// Every role, in enum order.
+inline constexpr Role kRoles[] = {Role::kStriker, Role::kGoalie, Role::kDefender,
+                                  Role::kMidfielder, Role::kForward};
+// The role's name: "striker", "goalie", "defender", "midfielder", "forward".
+std::string_view RoleName(Role role);
+// The role a name (RoleName's) stands for, or nullopt.
+std::optional<Role> ParseRole(std::string_view name);
+
 // A strategy string that names nothing registered, or has a bad parameter: what() says which.
 class StrategyError : public std::invalid_argument {
  public:
   using std::invalid_argument::invalid_argument;
-};
-
-// What a striker's shot looked like, for tests and analysis.
-struct ShotRecord {
-  int time = 0;                  // cycle of the decision
-  double goal_distance = 0.0;    // m, ball to the goal centre when it decided
-  double shot_margin = 0.0;      // cycles, the model's shot-margin then (kNever if not computed)
-  double cycles_to_steal = 0.0;  // cycles, the goalie's then
-  double model_speed = 0.0;      // m/cycle, the speed the shot plan rated by the model predicts
-  int model_kicks = 0;           // kicks that plan takes
-  int kicks = 0;                 // kick commands sent for the shot so far
-  int release_time = -1;         // cycle of the final kick (-1: not yet, or the shot was lost)
 };
 
 // An agent: one player's decision maker. Strategies never read the World, only the Belief.
@@ -44,10 +47,7 @@ class Agent {
   virtual void Reset() {}
   // The strategy's canonical spec, e.g. "imbbop(margin=1,steal=6)".
   virtual std::string Spec() const = 0;
-  // A striker's shot decision in the current trial, if it has shot.
-  virtual std::optional<ShotRecord> shot() const { return std::nullopt; }
-  // A goalie: whether it has left its line (run out or gone for the ball) in this trial.
-  virtual bool left_line() const { return false; }
+  // (What a breakaway reports beyond commands: imbbop/agent/breakaway_report.h.)
 };
 
 // A parsed strategy string: its registered name and parameter values.
@@ -70,35 +70,43 @@ struct ParamSpec {
   bool optional = false;  // written in a spec string only when it differs from its default
 };
 
-// A registered strategy.
-struct StrategyInfo {
-  std::string name;
-  std::string role;  // "striker" or "goalie"
-  std::string doc;
-  std::vector<ParamSpec> params;
-  std::unique_ptr<Agent> (*make)(const Params& params, const StrategySpec& spec);
+// A short name for one strategy string of a registered strategy, e.g. the paper's "s1".
+struct StrategyAlias {
+  std::string alias;  // "s1"
+  std::string spec;   // what it stands for, naming the strategy it is registered with
 };
 
-// Every registered strategy, strikers then goalies.
+// A registered strategy.
+struct StrategyInfo {
+  std::string name;  // canonical name, unique over all roles
+  Role role = Role::kStriker;     // the role it plays: ParseStrategy(text, role) finds it
+  std::string doc;                // one line for --list
+  std::vector<ParamSpec> params;  // in the order spec strings write them
+  // Builds the agent of a spec of this strategy.
+  std::unique_ptr<Agent> (*make)(const Params& params, const StrategySpec& spec) = nullptr;
+  std::vector<StrategyAlias> aliases;  // the paper's aliases of this strategy ("all" picks them)
+};
+
+// Every registered strategy, by role (enum order), then in the build list's order.
 const std::vector<StrategyInfo>& Strategies();
-// The paper's aliases: s1..s5, g1..g3, to their strategy strings.
+// Every registered alias (the paper's s1..s5, g1..g3) to its strategy string, in Strategies()
+// order.
 const std::vector<std::pair<std::string, std::string>>& Aliases();
 
-// Parses "name", "name(k=v,...)" or an alias for role ("striker"/"goalie"); throws
+// Parses "name", "name(k=v,...)" or an alias for role; throws
 // StrategyError for an unknown name, a name of the other role, an unknown parameter, a
 // parameter given twice, a value that is not a number or out of range, malformed syntax, or a
 // range (LO:HI:STEP stands for several strategies: ParseStrategyList expands it).
-StrategySpec ParseStrategy(std::string_view text, std::string_view role);
+StrategySpec ParseStrategy(std::string_view text, Role role);
 
-// Parses a list of specs, one per item: "all" gives the paper's set for role (the aliases that
-// name a strategy of that role: s1..s5 or g1..g3), and a parameter value LO:HI:STEP is a sweep
+// Parses a list of specs, one per item: "all" gives the paper's set for role (the aliases of
+// the strategies of that role: s1..s5 or g1..g3), and a parameter value LO:HI:STEP is a sweep
 // expanding to LO, LO+STEP, ... up to HI (included when on the grid), every combination of a
 // spec's sweeps in the registry's parameter order, the last varying fastest, each value
 // rounded to 12 significant digits and checked like a plain value. Throws StrategyError as
 // ParseStrategy does, for STEP <= 0, LO > HI, more than 10,000 combinations in one spec, or one
 // strategy given twice (by alias or in full).
-std::vector<StrategySpec> ParseStrategyList(const std::vector<std::string>& items,
-                                            std::string_view role);
+std::vector<StrategySpec> ParseStrategyList(const std::vector<std::string>& items, Role role);
 
 // Builds the agent a spec describes (ParseStrategy's output).
 std::unique_ptr<Agent> MakeAgent(const Params& params, const StrategySpec& spec);

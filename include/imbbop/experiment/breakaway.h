@@ -72,7 +72,7 @@ struct TrialRecord {
   std::uint32_t shard = 0;        // the budget shard it ran in
   std::uint32_t index = 0;        // the trial's index within its shard
   std::uint64_t seed = 0;         // the world's seed at the trial's start (replays the trial)
-  int start_time = 0;             // cycle of the world clock at the start (its place in a log)
+  int start_time = 0;             // cycle of the pairing's clock at the start (its place in a log)
   double start_x = 0.0;           // m, the ball's start
   double start_y = 0.0;           // m
   Cause cause = Cause::kTimeout;  // how it ended
@@ -156,7 +156,8 @@ PairingResult RunPairing(const Params& params, const agent::StrategySpec& strike
                          const TrialSetup& setup = {}, CycleObserver* observer = nullptr,
                          std::vector<TrialRecord>* trials = nullptr);
 
-// Plays one trial again from its record's seed and start_time: the same record results.
+// Plays one trial again from its record's seed (start_time places it on an observer's clock):
+// the same record results.
 TrialRecord ReplayTrial(const Params& params, const agent::StrategySpec& striker,
                         const agent::StrategySpec& goalie, std::uint64_t trial_seed, int start_time,
                         const TrialSetup& setup = {}, CycleObserver* observer = nullptr);

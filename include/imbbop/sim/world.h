@@ -67,30 +67,46 @@ struct Player {
   CommandCounts counts;
 };
 
-// The referee's memory between cycles (rcssserver's TouchRef, FreeKickRef, CatchRef and
-// BallStuckRef state).
-struct RefereeState {
-  // last touch (TouchRef)
+// BallStuckRef's memory: the circle the ball has not left.
+struct BallStuckRefState {
+  Vec2 anchor;     // m, centre of the circle the ball has not left
+  int cycles = 0;  // cycles it has stayed within ball_stuck_area of it
+};
+
+// FreeKickRef's memory: the set play's taker, the drop-ball timer, the fault wait.
+struct FreeKickRefState {
+  bool kick_taken = false;  // the set play's kick was taken
+  int taker = -1;           // slot of the set play's kicker, -1 if none
+  int taker_dashes = 0;     // its dash count when it kicked
+  int drop_timer = -1;      // cycles until an untaken set play becomes a drop ball, -1 if off
+  int fault_counter = 0;    // cycles spent in a free-kick fault
+};
+
+// TouchRef's memory: the last toucher, the goal-line crossing, the after-goal wait.
+struct TouchRefState {
   int last_toucher = -1;          // slot of the last player to touch the ball, -1 if none
-  int last_touch_time = -1;       // cycle of that touch
+  int last_touch_time = -1;       // cycles, the time of that touch
   double last_touch_accel = 0.0;  // m/cycle^2, the touch's push (0 for a collision)
   Vec2 prev_ball_pos;             // m, the ball at the previous analysis (goal-line crossing)
   int after_goal_time = 0;        // cycles since the goal
-  // set plays (FreeKickRef)
-  bool kick_taken = false;  // the set play's kick was taken
-  int taker = -1;           // slot of the set play's kicker
-  int taker_dashes = 0;     // its dash count when it kicked
-  int drop_timer = -1;      // cycles until an untaken set play becomes a drop ball
-  int fault_counter = 0;    // cycles spent in a free-kick fault
-  // catches (CatchRef)
-  int catch_counter = 0;   // cycles spent in a catch fault or back pass
-  int last_passer = -1;    // slot of the last kicker (back-pass rule)
-  int before_passer = -1;  // slot of the kicker before it
-  int last_pass_time = -1;
+};
+
+// CatchRef's memory: the catch-fault / back-pass wait and the back-pass rule's kickers.
+struct CatchRefState {
+  int catch_counter = 0;          // cycles spent in a catch fault or back pass
+  int last_passer = -1;           // slot of the last kicker (back-pass rule), -1 if none
+  int before_passer = -1;         // slot of the kicker before it, -1 if none
+  int last_pass_time = -1;        // cycles, the time of last_passer's kick
   std::array<bool, 2> touched{};  // left / right touched the ball in this cycle
-  // ball stuck (BallStuckRef)
-  Vec2 stuck_anchor;     // m, centre of the circle the ball has not left
-  int stuck_cycles = 0;  // cycles it has stayed within ball_stuck_area of it
+};
+
+// The referee's memory between cycles: one part per rcssserver sub-referee, in the server's
+// order (src/sim/referee.cc runs them; OffsideRef, TimeRef and FoulRef add theirs here).
+struct RefereeState {
+  BallStuckRefState ball_stuck;  // BallStuckRef (src/sim/referee_ball_stuck.cc)
+  FreeKickRefState free_kick;    // FreeKickRef (src/sim/referee_free_kick.cc)
+  TouchRefState touch;           // TouchRef (src/sim/referee_touch.cc)
+  CatchRefState catch_;          // CatchRef (src/sim/referee_catch.cc)
 };
 
 // The whole state.

@@ -1,6 +1,6 @@
 // A small display list of 2-D shapes in pixel coordinates (y down), written as SVG text or
-// handed as JSON to a matplotlib script that draws the same shapes into a PNG. I/O only: the
-// pictures the subcommands draw are built from the models' results, never the other way round.
+// handed as JSON to a matplotlib script that draws the same shapes into a PNG. Drawing only: the
+// pictures (draw/shot_picture.h) are built from the models' results, never the other way round.
 #pragma once
 
 #include <string>
@@ -9,12 +9,12 @@
 
 #include <nlohmann/json.hpp>
 
-namespace imbbop::cli::svg {
+namespace imbbop::draw {
 
 // A point in pixels (x right, y down).
 struct Point {
-  double x = 0.0;
-  double y = 0.0;
+  double x = 0.0;  // px from the left edge
+  double y = 0.0;  // px from the top edge
 };
 
 // How a shape is painted. Colours are "#rrggbb" or "none" (both renderers read them).
@@ -37,29 +37,40 @@ struct TextStyle {
 
 // One shape of the display list.
 struct Shape {
+  // What the shape is.
   enum class Kind { kRect, kLine, kCircle, kPolygon, kPolyline, kText };
-  Kind kind = Kind::kLine;
+  Kind kind = Kind::kLine;    // what it is
   std::vector<Point> points;  // rect: top-left and size; line: 2; circle: centre; poly: all
   double radius = 0.0;        // circle, px
-  Style style;
-  TextStyle text_style;
-  std::string text;  // kText: UTF-8, drawn with its baseline at points[0]
+  Style style;                // how a non-text shape is painted
+  TextStyle text_style;       // how kText is written
+  std::string text;           // kText: UTF-8, drawn with its baseline at points[0]
 };
 
 // A picture: its size in pixels and its shapes, painted in order.
 class Drawing {
  public:
+  // An empty picture width x height px.
   Drawing(double width, double height) : width_(width), height_(height) {}
 
+  // Adds a rectangle w x h px with its top-left corner at top_left.
   void Rect(Point top_left, double w, double h, const Style& style);
+  // Adds a line from a to b (px).
   void Line(Point a, Point b, const Style& style);
+  // Adds a circle of radius r px around centre.
   void Circle(Point centre, double r, const Style& style);
+  // Adds a closed polygon through points (px).
   void Polygon(std::vector<Point> points, const Style& style);
+  // Adds an open polyline through points (px).
   void Polyline(std::vector<Point> points, const Style& style);
+  // Adds text with its baseline starting (or centred or ending: style.anchor) at baseline (px).
   void Text(Point baseline, std::string text, const TextStyle& style);
 
+  // The picture's width (px).
   double width() const { return width_; }
+  // The picture's height (px).
   double height() const { return height_; }
+  // The shapes, in painting order.
   const std::vector<Shape>& shapes() const { return shapes_; }
 
   // The drawing as a standalone SVG document; title becomes its <title>.
@@ -80,4 +91,4 @@ std::string XmlEscape(std::string_view text);
 // write as PNG). It exits with status 3 if matplotlib cannot be imported.
 std::string_view MatplotlibScript();
 
-}  // namespace imbbop::cli::svg
+}  // namespace imbbop::draw

@@ -1,10 +1,10 @@
-#include "svg.h"
+#include "imbbop/draw/svg.h"
 
 #include <utility>
 
 #include <fmt/core.h>
 
-namespace imbbop::cli::svg {
+namespace imbbop::draw {
 namespace {
 
 // a coordinate or length, short and exact enough for a picture
@@ -299,4 +299,4 @@ fig.savefig(d["out"], format="png", dpi=100)
 )PY";
 }
 
-}  // namespace imbbop::cli::svg
+}  // namespace imbbop::draw
