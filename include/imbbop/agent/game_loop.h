@@ -22,6 +22,13 @@ struct Seat {
 // One cycle: every seat's belief is brought up to date from world (for now the exact full
 // state), every seat's agent gives its commands, then Step applies them in the server's
 // shuffled order and simulates the cycle. commands is scratch space (kept to allocate nothing).
-Events PlayCycle(const Params& params, World& world, std::span<Seat> seats, Commands& commands);
+// (Inline: it runs every cycle of every simulation.)
+inline Events PlayCycle(const Params& params, World& world, std::span<Seat> seats,
+                        Commands& commands) {
+  // perceive, then decide: every seat sees the same world, before anyone's command acts
+  for (Seat& s : seats) UpdateExactBelief(world, s.slot, s.belief);
+  for (Seat& s : seats) commands[s.slot] = s.agent->Act(params, s.belief);
+  return Step(params, world, commands);
+}
 
 }  // namespace imbbop::agent
