@@ -6,7 +6,8 @@ option(IMBBOP_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
 option(IMBBOP_BENCH "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(IMBBOP_TOOLS "Build the imbbop command-line program" ${PROJECT_IS_TOP_LEVEL})
 option(IMBBOP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-option(IMBBOP_WERROR "Treat warnings as errors" ON)
+# warnings are errors in imbbop's own build, not in a project that adds imbbop as a subdirectory
+option(IMBBOP_WERROR "Treat warnings as errors" ${PROJECT_IS_TOP_LEVEL})
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -109,6 +110,14 @@ imbbop_add_layer(experiment
   DEPS imbbop::agent PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
 
 install(DIRECTORY include/imbbop DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# imbbop::imbbop: every layer at once (the CLI executable owns the plain name "imbbop")
+add_library(imbbop_umbrella INTERFACE)
+add_library(imbbop::imbbop ALIAS imbbop_umbrella)
+set_target_properties(imbbop_umbrella PROPERTIES EXPORT_NAME imbbop)
+target_link_libraries(imbbop_umbrella INTERFACE imbbop::geom imbbop::sim imbbop::model imbbop::io
+                      imbbop::agent imbbop::draw imbbop::experiment)
+install(TARGETS imbbop_umbrella EXPORT imbbopTargets)
+
 install(EXPORT imbbopTargets NAMESPACE imbbop:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/imbbop)
 include(CMakePackageConfigHelpers)
 configure_package_config_file(cmake/imbbopConfig.cmake.in

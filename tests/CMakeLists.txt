@@ -9,7 +9,14 @@ foreach(src ${IMBBOP_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   set(target ${layer}_${name})
   add_executable(${target} ${src})
-  target_link_libraries(${target} PRIVATE imbbop::sim imbbop::model imbbop::agent imbbop::io imbbop::experiment imbbop::draw GTest::gtest GTest::gtest_main
+  # a layer's tests link that layer only (it brings the layers below it); the CLI's tests
+  # (tests/tools) run the program and may read the result files with every layer
+  if(layer STREQUAL "tools")
+    set(layer_libs imbbop::experiment imbbop::draw)
+  else()
+    set(layer_libs imbbop::${layer})
+  endif()
+  target_link_libraries(${target} PRIVATE ${layer_libs} GTest::gtest GTest::gtest_main
                         fmt::fmt nlohmann_json::nlohmann_json imbbop_options)
   target_compile_definitions(${target} PRIVATE
     IMBBOP_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"

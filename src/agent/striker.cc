@@ -26,7 +26,10 @@ StrikerOptions StrikerOptionsOf(const StrategySpec& spec) {
 }
 
 ParamSpec NoiseZParam() {
-  return {"noise_z", 1.96, 0.0, 5.0,
+  return {"noise_z",
+          1.96,
+          0.0,
+          5.0,
           "sd: aim inside the post by this many standard deviations of the ball's sideways "
           "noise at the goal (0: 0.7 m inside the post, the plain rule)",
           true};
@@ -50,6 +53,7 @@ void ShotContext::Rate() const {
   }
   plan_ = s.planner_.Plan(KickStateOf(*belief_), target_, s.options_.max_shot_kicks);
   margin_ = model::kNever;
+  prediction_ = {model::kNever, 0.0};
   if (goalie_ < 0 || !plan_.valid) return;
   model::ShotInput in;
   in.ball = plan_.release;
@@ -57,7 +61,9 @@ void ShotContext::Rate() const {
   in.kick_cycles = plan_.kicks;  // the goalie reacts to the first kick
   in.goalie = belief_->players[goalie_].estimate();
   in.goalie_body = belief_->players[goalie_].body;
-  margin_ = s.Shots(*belief_).ExplainAt(in, target_).shot_margin();
+  const model::ShotExplain e = s.Shots(*belief_).ExplainAt(in, target_);
+  prediction_ = {e.ball_to_goalie_cycles, e.goalie_to_ball_cycles};
+  margin_ = e.shot_margin();
 }
 
 Striker::Striker(const Params& params, const StrikerOptions& options)
@@ -153,10 +159,6 @@ PlayerCommands Striker::Act(const Params& params, const Belief& b) {
   }
   out.body = Dribble(params, b, across, options_.dribble_speed);
   return out;
-}
-
-std::string FormatSpec(const StrategySpec& spec) {
-  return spec.ToString();
 }
 
 }  // namespace imbbop::agent::detail

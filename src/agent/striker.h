@@ -53,6 +53,12 @@ class ShotContext {
     Rate();
     return margin_;
   }
+  // That shot-margin as the paper's IMBBOP prediction: T ball-to-goalie cycles, t goalie-to-ball
+  // cycles ({kNever, 0} without a goalie or a plan).
+  model::Prediction shot_prediction() const {
+    Rate();
+    return prediction_;
+  }
   // The plan of that shot.
   const model::ShotPlan& plan() const {
     Rate();
@@ -71,6 +77,7 @@ class ShotContext {
   mutable bool rated_ = false;
   mutable model::ShotPlan plan_;
   mutable double margin_ = 0.0;
+  mutable model::Prediction prediction_;
   mutable Vec2 target_;
 };
 
@@ -105,7 +112,16 @@ class Striker : public Agent, public BreakawayStriker {
   std::optional<ShotRecord> shot_;
 };
 
-// "name(k=v,...)" with the values of spec's parameters, in registry order.
-std::string FormatSpec(const StrategySpec& spec);
+// The paper's condition 1 as the generic IMBBOP rule: the shot-margin T - t is below margin
+// (cycles).
+inline bool ShotMarginBelow(const ShotContext& c, double margin) {
+  return model::Threshold{margin, model::Threshold::Rule::kBelow}.Holds(c.shot_prediction());
+}
+// Condition 2 in the same form: the goalie could steal the ball within steal cycles, i.e. with
+// T = steal and t its cycles-to-steal, T - t > 0.
+inline bool GoalieCanSteal(const ShotContext& c, double steal) {
+  return model::Threshold{0.0, model::Threshold::Rule::kAbove}.Holds(
+      model::Prediction{steal, c.cycles_to_steal});
+}
 
 }  // namespace imbbop::agent::detail

@@ -18,7 +18,7 @@ class ImbbopStriker : public Striker {
  protected:
   bool ShouldShoot(const ShotContext& c) const override {
     // the stealing model first: when it says shoot, the shot-margin need not be computed
-    return c.cycles_to_steal < steal_ || c.shot_margin() < margin_;
+    return GoalieCanSteal(c, steal_) || ShotMarginBelow(c, margin_);
   }
 
  private:
@@ -31,8 +31,9 @@ class ImbbopStriker : public Striker {
 IMBBOP_REGISTER_STRATEGY(striker_imbbop) {
   return {.name = "imbbop",
           .role = Role::kStriker,
-          .doc = "both models (paper's strategy 1): shoot when shot-margin < margin or the "
-                 "goalie's cycles-to-steal < steal",
+          .doc =
+              "both models (paper's strategy 1): shoot when shot-margin < margin or the "
+              "goalie's cycles-to-steal < steal",
           .params = {{"margin", 1.0, -50.0, 50.0, "cycles, shot-margin threshold"},
                      {"steal", 6.0, 0.0, 50.0, "cycles, cycles-to-steal threshold"},
                      NoiseZParam()},

@@ -13,7 +13,7 @@ class MarginStriker : public Striker {
   std::string Spec() const override { return spec_.ToString(); }
 
  protected:
-  bool ShouldShoot(const ShotContext& c) const override { return c.shot_margin() < margin_; }
+  bool ShouldShoot(const ShotContext& c) const override { return ShotMarginBelow(c, margin_); }
 
  private:
   StrategySpec spec_;
@@ -26,8 +26,7 @@ IMBBOP_REGISTER_STRATEGY(striker_margin) {
   return {.name = "margin",
           .role = Role::kStriker,
           .doc = "shot-margin model only (strategy 3): shoot when shot-margin < margin",
-          .params = {{"margin", 1.0, -50.0, 50.0, "cycles, shot-margin threshold"},
-                     NoiseZParam()},
+          .params = {{"margin", 1.0, -50.0, 50.0, "cycles, shot-margin threshold"}, NoiseZParam()},
           .make = [](const Params& p, const StrategySpec& s) -> std::unique_ptr<Agent> {
             return std::make_unique<MarginStriker>(p, s);
           },

@@ -13,7 +13,7 @@ class StealStriker : public Striker {
   std::string Spec() const override { return spec_.ToString(); }
 
  protected:
-  bool ShouldShoot(const ShotContext& c) const override { return c.cycles_to_steal < steal_; }
+  bool ShouldShoot(const ShotContext& c) const override { return GoalieCanSteal(c, steal_); }
 
  private:
   StrategySpec spec_;
@@ -26,8 +26,7 @@ IMBBOP_REGISTER_STRATEGY(striker_steal) {
   return {.name = "steal",
           .role = Role::kStriker,
           .doc = "stealing model only (strategy 2): shoot when cycles-to-steal < steal",
-          .params = {{"steal", 6.0, 0.0, 50.0, "cycles, cycles-to-steal threshold"},
-                     NoiseZParam()},
+          .params = {{"steal", 6.0, 0.0, 50.0, "cycles, cycles-to-steal threshold"}, NoiseZParam()},
           .make = [](const Params& p, const StrategySpec& s) -> std::unique_ptr<Agent> {
             return std::make_unique<StealStriker>(p, s);
           },

@@ -14,7 +14,7 @@ namespace imbbop::agent {
 // One agent in its player slot, with the belief it acts on (kept across cycles: updated in
 // place).
 struct Seat {
-  int slot = -1;          // the player slot it plays in
+  int slot = -1;           // the player slot it plays in
   Agent* agent = nullptr;  // not owned
   Belief belief;
 };
