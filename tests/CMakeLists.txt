@@ -34,3 +34,10 @@ if(NOT IMBBOP_SANITIZE)
   add_test(NAME install_and_find_package
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run.sh ${PROJECT_BINARY_DIR})
 endif()
+
+# the include graph: layers only include layers below them, no include loops, and the agent
+# headers strategies are written against never reach the World (scripts/check_includes.py)
+add_test(NAME include_layering
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_includes.py ${PROJECT_SOURCE_DIR})
+add_test(NAME include_layering_self_test
+         COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_includes.py --self-test)

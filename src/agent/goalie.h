@@ -12,7 +12,6 @@ namespace imbbop::agent::detail {
 
 class Goalie : public Agent, public BreakawayGoalie {
  public:
-  PlayerCommands Act(const Params& params, const Belief& belief) override;
   void Reset() override {
     shot_seen_ = false;
     gone_ = false;
@@ -29,6 +28,7 @@ class Goalie : public Agent, public BreakawayGoalie {
  protected:
   // Whether to leave the line and go for the ball now, before any shot.
   virtual bool GoForBall(const Belief& b) const = 0;
+  PlayerCommands Decide(const Belief& belief) override;
 
  private:
   bool shot_seen_ = false;

@@ -16,7 +16,7 @@ class RunoutGoalie : public Goalie {
  protected:
   bool GoForBall(const Belief& b) const override {
     const Vec2 goal = rcss::OwnGoal(b.side());
-    return b.ball.pos.dist(goal) <= at_;
+    return b.ball().pos.dist(goal) <= at_;
   }
 
  private:
@@ -31,7 +31,7 @@ IMBBOP_REGISTER_STRATEGY(goalie_runout) {
           .role = Role::kGoalie,
           .doc = "strategies 2, 3: run out to take the ball once it is within at of the goal",
           .params = {{"at", 24.0, 0.0, 120.0, "m, distance from the goal centre"}},
-          .make = [](const Params&, const StrategySpec& s) -> std::unique_ptr<Agent> {
+          .make = [](const StrategySpec& s) -> std::unique_ptr<Agent> {
             return std::make_unique<RunoutGoalie>(s);
           },
           .aliases = {{"g2", "runout(at=24)"}, {"g3", "runout(at=35)"}}};

@@ -25,7 +25,7 @@ IMBBOP_REGISTER_STRATEGY(goalie_wait) {
           .role = Role::kGoalie,
           .doc = "strategy 1: stay on the ball-goal line, go for the ball once it is shot",
           .params = {},
-          .make = [](const Params&, const StrategySpec& s) -> std::unique_ptr<Agent> {
+          .make = [](const StrategySpec& s) -> std::unique_ptr<Agent> {
             return std::make_unique<WaitGoalie>(s);
           },
           .aliases = {{"g1", "wait"}}};

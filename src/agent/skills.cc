@@ -82,8 +82,8 @@ Interception PredictInterception(const Params& params, const PlayerBelief& me,
 }
 
 BodyCommand Intercept(const Params& params, const Belief& b, double reach) {
-  const Interception i = PredictInterception(params, b.me(), b.ball, reach);
-  const Vec2 target = i.reachable ? i.point : b.ball.pos;
+  const Interception i = PredictInterception(params, b.me(), b.ball(), reach);
+  const Vec2 target = i.reachable ? i.point : b.ball().pos;
   // running: a few degrees off are cheaper than the cycle a turn costs, unless it is close
   const double tolerance = b.me().pos.dist(target) > 3.0 ? 20.0 : 10.0;
   return GoTo(params, b.me(), target, 100.0, tolerance, 0.0);
@@ -105,7 +105,7 @@ BodyCommand KickToward(const Params& params, const PlayerBelief& me, const BallB
 
 model::KickState KickStateOf(const Belief& b) {
   const PlayerBelief& me = b.me();
-  return {me.pos, me.vel, me.body, b.ball.pos, b.ball.vel};
+  return {me.pos, me.vel, me.body, b.ball().pos, b.ball().vel};
 }
 
 BodyCommand HardShot(const model::KickPlanner& planner, const Belief& b, Vec2 target, int max_kicks,
@@ -129,13 +129,13 @@ BodyCommand FollowShot(const model::KickPlanner& planner, const Belief& b,
 
 BodyCommand Dribble(const Params& params, const Belief& b, Vec2 target, double speed) {
   const PlayerBelief& me = b.me();
+  const BallBelief& ball = b.ball();
   const double area = params.kickable_area();
-  if (b.ball.pos.dist2(me.pos) > area * area) return Intercept(params, b, area * 0.6);
-  Vec2 dir = (target - b.ball.pos).with_length(1.0);
+  if (ball.pos.dist2(me.pos) > area * area) return Intercept(params, b, area * 0.6);
+  Vec2 dir = (target - ball.pos).with_length(1.0);
   // keep the ball away from the nearest opponent when it is close to the dribbling line
-  const int opp = b.NearestOpponent(b.ball.pos);
-  if (opp >= 0) {
-    const Vec2 to_opp = b.players[opp].pos - b.ball.pos;
+  if (const PlayerBelief* opp = b.NearestOpponent(ball.pos); opp != nullptr) {
+    const Vec2 to_opp = opp->pos - ball.pos;
     const double dist = to_opp.r();
     const double off = NormalizeDeg(to_opp.th_deg() - dir.th_deg());
     if (dist < 8.0 && std::fabs(off) < 30.0) {
@@ -145,11 +145,11 @@ BodyCommand Dribble(const Params& params, const Belief& b, Vec2 target, double s
   }
   // the speed that keeps the ball about 0.7 m ahead after this kick and two dashes (a 1-D
   // look-ahead of the player along dir with rcssserver's dash and decay), at most speed
-  const double accel = rcss::PlayerLimitsOf(params, b.effort).accel_max;
+  const double accel = rcss::PlayerLimitsOf(params, b.effort()).accel_max;
   double best_s = 0.3, best_err = 1e9;
   for (double s = 0.3; s <= speed + 1e-9; s += 0.05) {
     double p = 0.0, v = std::max(0.0, me.vel.dot(dir));
-    double q = (b.ball.pos - me.pos).dot(dir), w = s;
+    double q = (ball.pos - me.pos).dot(dir), w = s;
     rcss::InertiaStep(p, v, params.player_decay);  // the kick cycle: no dash
     rcss::InertiaStep(q, w, params.ball_decay);
     for (int k = 0; k < 2; ++k) {
@@ -163,17 +163,17 @@ BodyCommand Dribble(const Params& params, const Belief& b, Vec2 target, double s
       best_s = s;
     }
   }
-  return KickToward(params, me, b.ball, b.ball.pos + dir * 10.0, best_s);
+  return KickToward(params, me, ball, ball.pos + dir * 10.0, best_s);
 }
 
 BodyCommand CatchIfPossible(const Params& params, const Belief& b) {
   const PlayerBelief& me = b.me();
-  if (!me.goalie || b.catch_ban > 0 || b.play_mode != PlayMode::kPlayOn || b.holding_ball) {
+  if (!me.goalie || b.catch_ban() > 0 || b.play_mode() != PlayMode::kPlayOn || b.holding_ball()) {
     return {};
   }
   // only inside the own penalty area (a catch outside is a catch fault)
   const double s = rcss::OwnGoal(me.side).x > 0.0 ? 1.0 : -1.0;
-  const Vec2 ball = b.ball.pos;
+  const Vec2 ball = b.ball().pos;
   if (s * ball.x < Params::kPitchLength * 0.5 - Params::kPenaltyAreaLength ||
       std::fabs(ball.y) > Params::kPenaltyAreaWidth * 0.5) {
     return {};

@@ -330,10 +330,27 @@ std::vector<StrategySpec> ParseStrategyList(const std::vector<std::string>& item
   return out;
 }
 
-std::unique_ptr<Agent> MakeAgent(const Params& params, const StrategySpec& spec) {
+void Agent::Start(const Params& params) {
+  if (started_) throw std::logic_error("agent " + Spec() + ": Start called twice");
+  params_ = params;
+  started_ = true;
+  OnStart();
+}
+
+void Agent::NotStarted() const {
+  throw std::logic_error("agent " + Spec() + ": Act before Start (it has no parameters yet)");
+}
+
+std::unique_ptr<Agent> MakeAgent(const StrategySpec& spec) {
   const StrategyInfo* info = FindInfo(spec.name);
   if (info == nullptr) throw StrategyError("unknown strategy '" + spec.name + "'");
-  return info->make(params, spec);
+  return info->make(spec);
+}
+
+std::unique_ptr<Agent> MakeStartedAgent(const Params& params, const StrategySpec& spec) {
+  std::unique_ptr<Agent> agent = MakeAgent(spec);
+  agent->Start(params);
+  return agent;
 }
 
 }  // namespace imbbop::agent

@@ -43,34 +43,36 @@ void ShotContext::Rate() const {
   if (s.options_.noise_z > 0.0) {
     // aim further inside, so that a shot at the ideal speed from here stays off the post by
     // noise_z sd of its sideways noise
-    const double sd = model::LateralNoiseSd(*params_, s.left_.teammate_shot().speed,
-                                            belief_->ball.pos.dist(target_));
-    const double half = params_->goal_width * 0.5;
+    const Params& params = s.params();
+    const double sd = model::LateralNoiseSd(params, s.left_->teammate_shot().speed,
+                                            belief_->ball().pos.dist(target_));
+    const double half = params.goal_width * 0.5;
     const double inset =
-        std::min(half, Params::kGoalPostRadius + params_->ball_size + s.options_.noise_z * sd);
+        std::min(half, Params::kGoalPostRadius + params.ball_size + s.options_.noise_z * sd);
     const double y = std::copysign(half - inset, target_.y);
     if (std::fabs(y) < std::fabs(target_.y)) target_.y = y;
   }
-  plan_ = s.planner_.Plan(KickStateOf(*belief_), target_, s.options_.max_shot_kicks);
+  plan_ = s.planner_->Plan(KickStateOf(*belief_), target_, s.options_.max_shot_kicks);
   margin_ = model::kNever;
   prediction_ = {model::kNever, 0.0};
-  if (goalie_ < 0 || !plan_.valid) return;
+  if (goalie_ == nullptr || !plan_.valid) return;
   model::ShotInput in;
   in.ball = plan_.release;
   in.speed = plan_.speed;
   in.kick_cycles = plan_.kicks;  // the goalie reacts to the first kick
-  in.goalie = belief_->players[goalie_].estimate();
-  in.goalie_body = belief_->players[goalie_].body;
+  in.goalie = goalie_->estimate();
+  in.goalie_body = goalie_->body;
   const model::ShotExplain e = s.Shots(*belief_).ExplainAt(in, target_);
   prediction_ = {e.ball_to_goalie_cycles, e.goalie_to_ball_cycles};
   margin_ = e.shot_margin();
 }
 
-Striker::Striker(const Params& params, const StrikerOptions& options)
-    : options_(options),
-      planner_(params),
-      left_(params, Options(model::IdealShot(params), Side::kLeft)),
-      right_(params, Options(left_.teammate_shot(), Side::kRight)) {}
+void Striker::OnStart() {
+  const Params& p = params();
+  planner_.emplace(p);
+  left_.emplace(p, Options(model::IdealShot(p), Side::kLeft));
+  right_.emplace(p, Options(left_->teammate_shot(), Side::kRight));
+}
 
 void Striker::Reset() {
   shooting_ = false;
@@ -82,7 +84,7 @@ void Striker::Reset() {
 bool Striker::ContinueShot(const Belief& b, PlayerCommands& out) {
   model::ShotPlan plan;
   bool replanned = false;
-  out.body = FollowShot(planner_, b, committed_, kicks_done_, target_, &plan, &replanned);
+  out.body = FollowShot(*planner_, b, committed_, kicks_done_, target_, &plan, &replanned);
   if (!plan.valid) {
     shooting_ = false;  // the ball got away (noise): the shot is lost
     return false;
@@ -94,18 +96,20 @@ bool Striker::ContinueShot(const Belief& b, PlayerCommands& out) {
   ++kicks_done_;
   ++shot_->kicks;
   if (plan.kicks == 1) {
-    shot_->release_time = b.time;
+    shot_->release_time = b.time();
     shooting_ = false;
   }
   return true;
 }
 
-PlayerCommands Striker::Act(const Params& params, const Belief& b) {
+PlayerCommands Striker::Decide(const Belief& b) {
   PlayerCommands out;
-  if (b.play_mode != PlayMode::kPlayOn) return out;
+  if (b.play_mode() != PlayMode::kPlayOn) return out;
+  const Params& params = this->params();
   const PlayerBelief& me = b.me();
+  const BallBelief& ball = b.ball();
   const double area = params.kickable_area();
-  const bool kickable = b.ball.pos.dist2(me.pos) <= area * area;
+  const bool kickable = ball.pos.dist2(me.pos) <= area * area;
   const Vec2 goal = rcss::AttackedGoal(me.side);
   const double sign = goal.x > 0.0 ? 1.0 : -1.0;
 
@@ -121,32 +125,32 @@ PlayerCommands Striker::Act(const Params& params, const Belief& b) {
 
   ShotContext c;
   c.striker_ = this;
-  c.params_ = &params;
   c.belief_ = &b;
-  c.goal_distance = b.ball.pos.dist(goal);
+  c.goal_distance = ball.pos.dist(goal);
   c.cycles_to_steal = model::kNever;
-  const int g = b.OpponentGoalie();
+  const PlayerBelief* g = b.OpponentGoalie();
   c.goalie_ = g;
   // the shot-target: of the two, the one whose line from the ball is further from the goalie
   const model::ShotModel& shots = Shots(b);
   const int chosen =
-      g >= 0 ? shots.ChooseTarget(b.ball.pos, b.players[g].pos) : (b.ball.pos.y > 0.0 ? 0 : 1);
+      g != nullptr ? shots.ChooseTarget(ball.pos, g->pos) : (ball.pos.y > 0.0 ? 0 : 1);
   c.nominal_target_ = shots.targets()[chosen];
-  if (g >= 0) {
+  if (g != nullptr) {
     c.cycles_to_steal =
-        model::CyclesToSteal(params, b.ball.pos, me.pos, b.players[g].estimate()).cycles_to_steal;
+        model::CyclesToSteal(params, ball.pos, me.pos, g->estimate()).cycles_to_steal;
   }
   // dribble toward a point slightly across the front of the goal, on the side away from where
   // the breakaway started (chosen once, so the target does not flip as the ball crosses y = 0);
   // at it, shoot regardless
-  if (across_y_ == 0.0) across_y_ = b.ball.pos.y > 0.0 ? -options_.across_y : options_.across_y;
+  if (across_y_ == 0.0) across_y_ = ball.pos.y > 0.0 ? -options_.across_y : options_.across_y;
   const Vec2 across{goal.x - sign * options_.across_x, across_y_};
   const bool at_end =
-      b.ball.pos.dist(across) < options_.end_radius || sign * b.ball.pos.x > goal.x * sign - 3.0;
+      ball.pos.dist(across) < options_.end_radius || sign * ball.pos.x > goal.x * sign - 3.0;
   if ((at_end || ShouldShoot(c)) && c.plan().valid) {
     const model::ShotPlan& plan = c.plan();
     shot_ = ShotRecord{
-        b.time, c.goal_distance, c.shot_margin(), c.cycles_to_steal, plan.speed, plan.kicks, 0, -1};
+        b.time(), c.goal_distance, c.shot_margin(), c.cycles_to_steal, plan.speed, plan.kicks, 0,
+        -1};
     target_ = c.shot_target();
     committed_ = plan;
     kicks_done_ = 1;
@@ -154,7 +158,7 @@ PlayerCommands Striker::Act(const Params& params, const Belief& b) {
     // the plan just rated is the one executed: its first kick now, its spots after
     out.body = BodyCommand::Kick(plan.first_power, plan.first_dir);
     ++shot_->kicks;
-    if (plan.kicks == 1) shot_->release_time = b.time;
+    if (plan.kicks == 1) shot_->release_time = b.time();
     return out;
   }
   out.body = Dribble(params, b, across, options_.dribble_speed);

@@ -70,10 +70,9 @@ class ShotContext {
   void Rate() const;
 
   const Striker* striker_ = nullptr;
-  const Params* params_ = nullptr;
   const Belief* belief_ = nullptr;
-  Vec2 nominal_target_;  // the model's shot-target
-  int goalie_ = -1;      // the goalie's slot, or -1
+  Vec2 nominal_target_;                   // the model's shot-target
+  const PlayerBelief* goalie_ = nullptr;  // the goalie, or nullptr
   mutable bool rated_ = false;
   mutable model::ShotPlan plan_;
   mutable double margin_ = 0.0;
@@ -83,27 +82,30 @@ class ShotContext {
 
 class Striker : public Agent, public BreakawayStriker {
  public:
-  explicit Striker(const Params& params, const StrikerOptions& options = {});
-  PlayerCommands Act(const Params& params, const Belief& belief) override;
+  explicit Striker(const StrikerOptions& options = {}) : options_(options) {}
   void Reset() override;
   std::optional<ShotRecord> shot() const override { return shot_; }
 
  protected:
   // Whether to shoot now.
   virtual bool ShouldShoot(const ShotContext& c) const = 0;
+  // Builds the kick planner and the ideal goalie models from the parameters.
+  void OnStart() override;
+  PlayerCommands Decide(const Belief& belief) override;
 
  private:
   friend class ShotContext;
   // The ideal goalie model for the side the believer plays on.
   const model::ShotModel& Shots(const Belief& b) const {
-    return b.me().side == Side::kLeft ? left_ : right_;
+    return b.side() == Side::kLeft ? *left_ : *right_;
   }
   // Sends this cycle's kick of the shot being made (committed_); false if the ball is lost.
   bool ContinueShot(const Belief& b, PlayerCommands& out);
 
   StrikerOptions options_;
-  model::KickPlanner planner_;     // the striker's own kicks: the shot it will make
-  model::ShotModel left_, right_;  // the ideal goalie model attacking either goal
+  // built by OnStart:
+  std::optional<model::KickPlanner> planner_;     // the striker's own kicks: the shot it makes
+  std::optional<model::ShotModel> left_, right_;  // the ideal goalie model attacking either goal
   bool shooting_ = false;          // between the first and the final kick of a shot
   model::ShotPlan committed_;      // the shot being made (its plan when it began, or re-planned)
   int kicks_done_ = 0;             // kicks of committed_ sent

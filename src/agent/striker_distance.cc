@@ -8,8 +8,8 @@ namespace {
 
 class DistanceStriker : public Striker {
  public:
-  DistanceStriker(const Params& p, const StrategySpec& s)
-      : Striker(p, StrikerOptionsOf(s)), spec_(s), d_(s.params.at("d")) {}
+  explicit DistanceStriker(const StrategySpec& s)
+      : Striker(StrikerOptionsOf(s)), spec_(s), d_(s.params.at("d")) {}
   std::string Spec() const override { return spec_.ToString(); }
 
  protected:
@@ -27,8 +27,8 @@ IMBBOP_REGISTER_STRATEGY(striker_distance) {
           .role = Role::kStriker,
           .doc = "no model (strategies 4, 5): shoot once the ball is within d of the goal",
           .params = {{"d", 17.0, 0.0, 120.0, "m, distance from the goal centre"}, NoiseZParam()},
-          .make = [](const Params& p, const StrategySpec& s) -> std::unique_ptr<Agent> {
-            return std::make_unique<DistanceStriker>(p, s);
+          .make = [](const StrategySpec& s) -> std::unique_ptr<Agent> {
+            return std::make_unique<DistanceStriker>(s);
           },
           .aliases = {{"s4", "distance(d=17)"}, {"s5", "distance(d=25)"}}};
 }

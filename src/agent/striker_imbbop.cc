@@ -8,8 +8,8 @@ namespace {
 
 class ImbbopStriker : public Striker {
  public:
-  ImbbopStriker(const Params& p, const StrategySpec& s)
-      : Striker(p, StrikerOptionsOf(s)),
+  explicit ImbbopStriker(const StrategySpec& s)
+      : Striker(StrikerOptionsOf(s)),
         spec_(s),
         margin_(s.params.at("margin")),
         steal_(s.params.at("steal")) {}
@@ -37,8 +37,8 @@ IMBBOP_REGISTER_STRATEGY(striker_imbbop) {
           .params = {{"margin", 1.0, -50.0, 50.0, "cycles, shot-margin threshold"},
                      {"steal", 6.0, 0.0, 50.0, "cycles, cycles-to-steal threshold"},
                      NoiseZParam()},
-          .make = [](const Params& p, const StrategySpec& s) -> std::unique_ptr<Agent> {
-            return std::make_unique<ImbbopStriker>(p, s);
+          .make = [](const StrategySpec& s) -> std::unique_ptr<Agent> {
+            return std::make_unique<ImbbopStriker>(s);
           },
           .aliases = {{"s1", "imbbop(margin=1,steal=6)"}}};
 }

@@ -8,8 +8,8 @@ namespace {
 
 class MarginStriker : public Striker {
  public:
-  MarginStriker(const Params& p, const StrategySpec& s)
-      : Striker(p, StrikerOptionsOf(s)), spec_(s), margin_(s.params.at("margin")) {}
+  explicit MarginStriker(const StrategySpec& s)
+      : Striker(StrikerOptionsOf(s)), spec_(s), margin_(s.params.at("margin")) {}
   std::string Spec() const override { return spec_.ToString(); }
 
  protected:
@@ -27,8 +27,8 @@ IMBBOP_REGISTER_STRATEGY(striker_margin) {
           .role = Role::kStriker,
           .doc = "shot-margin model only (strategy 3): shoot when shot-margin < margin",
           .params = {{"margin", 1.0, -50.0, 50.0, "cycles, shot-margin threshold"}, NoiseZParam()},
-          .make = [](const Params& p, const StrategySpec& s) -> std::unique_ptr<Agent> {
-            return std::make_unique<MarginStriker>(p, s);
+          .make = [](const StrategySpec& s) -> std::unique_ptr<Agent> {
+            return std::make_unique<MarginStriker>(s);
           },
           .aliases = {{"s3", "margin(margin=1)"}}};
 }

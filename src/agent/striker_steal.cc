@@ -8,8 +8,8 @@ namespace {
 
 class StealStriker : public Striker {
  public:
-  StealStriker(const Params& p, const StrategySpec& s)
-      : Striker(p, StrikerOptionsOf(s)), spec_(s), steal_(s.params.at("steal")) {}
+  explicit StealStriker(const StrategySpec& s)
+      : Striker(StrikerOptionsOf(s)), spec_(s), steal_(s.params.at("steal")) {}
   std::string Spec() const override { return spec_.ToString(); }
 
  protected:
@@ -27,8 +27,8 @@ IMBBOP_REGISTER_STRATEGY(striker_steal) {
           .role = Role::kStriker,
           .doc = "stealing model only (strategy 2): shoot when cycles-to-steal < steal",
           .params = {{"steal", 6.0, 0.0, 50.0, "cycles, cycles-to-steal threshold"}, NoiseZParam()},
-          .make = [](const Params& p, const StrategySpec& s) -> std::unique_ptr<Agent> {
-            return std::make_unique<StealStriker>(p, s);
+          .make = [](const StrategySpec& s) -> std::unique_ptr<Agent> {
+            return std::make_unique<StealStriker>(s);
           },
           .aliases = {{"s2", "steal(steal=6)"}}};
 }

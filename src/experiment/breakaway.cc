@@ -9,7 +9,6 @@
 #include <system_error>
 #include <thread>
 
-#include "imbbop/agent/belief.h"
 #include "imbbop/agent/breakaway_report.h"
 #include "imbbop/agent/game_loop.h"
 #include "imbbop/sim/step.h"
@@ -133,13 +132,9 @@ class TrialRunner {
               const agent::StrategySpec& goalie, const TrialSetup& setup)
       : params_(params),
         setup_(setup),
-        striker_(agent::MakeAgent(params, striker)),
-        goalie_(agent::MakeAgent(params, goalie)) {
-    seats_[0].slot = kStriker;
-    seats_[0].agent = striker_.get();
-    seats_[1].slot = kGoalie;
-    seats_[1].agent = goalie_.get();
-  }
+        striker_(agent::MakeStartedAgent(params, striker)),
+        goalie_(agent::MakeStartedAgent(params, goalie)),
+        seats_{agent::Seat(kStriker, striker_.get()), agent::Seat(kGoalie, goalie_.get())} {}
 
   // Runs the trial seeded seed for at most budget cycles; false if the budget ran out first (the
   // trial is then not counted). used receives the cycles. start_time is the trial's place on
@@ -154,6 +149,7 @@ class TrialRunner {
     StartTrial(params_, setup_, w);
     striker_->Reset();
     goalie_->Reset();
+    for (agent::Seat& seat : seats_) seat.world_model.Forget();
     TrialTracker tracker;
     tracker.Begin(w, seed);
     Commands cmds{};

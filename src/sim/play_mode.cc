@@ -37,10 +37,6 @@ constexpr std::array<std::string_view, static_cast<int>(PlayMode::kCount)> kName
 
 }  // namespace
 
-std::string_view SideChar(Side s) {
-  return s == Side::kLeft ? "l" : s == Side::kRight ? "r" : "n";
-}
-
 std::string_view PlayModeName(PlayMode mode) {
   const auto i = static_cast<std::size_t>(mode);
   return i < kNames.size() ? kNames[i] : std::string_view{};

@@ -12,8 +12,8 @@ World MakeWorld(const Params& params, std::uint64_t seed) {
   w.rng.Seed(seed);
   for (int slot = 0; slot < kMaxPlayers; ++slot) {
     Player& p = w.players[slot];
-    p.side = slot < kTeamSize ? Side::kLeft : Side::kRight;
-    p.unum = slot % kTeamSize + 1;
+    p.side = SideOfSlot(slot);
+    p.unum = UnumOfSlot(slot);
     // rcssserver parks a disabled player off the pitch beyond the top touchline
     p.pos = {-p.unum * 3.0 * Sign(p.side), -Params::kPitchWidth / 2.0 - 3.0};
     p.stamina = params.stamina_max;

@@ -14,8 +14,8 @@
 #include <string_view>
 #include <vector>
 
-#include "imbbop/agent/belief.h"
 #include "imbbop/agent/strategy.h"
+#include "imbbop/agent/world_model.h"
 #include "imbbop/sim/step.h"
 
 namespace imbbop::agent {
@@ -113,7 +113,7 @@ std::vector<PlayerCommands> Play(const Params& params, std::vector<Seat>& seats,
   int trial = 0;
   for (int c = 0; c < kCycles; ++c) {
     for (Seat& s : seats) {
-      cmds[s.slot] = s.agent->Act(params, ExactBelief(w, s.slot));
+      cmds[s.slot] = s.agent->Act(ExactBelief(w, s.slot));
       const std::string why = Illegal(params, w, s.slot, cmds[s.slot]);
       if (!why.empty()) {
         ADD_FAILURE() << s.agent->Spec() << " at cycle " << c << ": " << why;
@@ -189,9 +189,9 @@ TEST(RegistryTest, EveryStrategyPlaysLegallyAndDeterministically) {
             SCOPED_TRACE(spec + " vs " + opponent.name + ", " + profile +
                          (attacker == Side::kLeft ? ", attacking right" : ", attacking left"));
             std::vector<Seat> seats;
-            seats.push_back({&tested, MakeAgent(params, ParseStrategy(spec, tested.role))});
+            seats.push_back({&tested, MakeStartedAgent(params, ParseStrategy(spec, tested.role))});
             seats.push_back(
-                {&opponent, MakeAgent(params, ParseStrategy(opponent.name, opponent.role))});
+                {&opponent, MakeStartedAgent(params, ParseStrategy(opponent.name, opponent.role))});
             const std::uint64_t seed = 17 + static_cast<std::uint64_t>(pairings);
             std::vector<PlayerCommands> first, again;
             ASSERT_NO_THROW(first = Play(params, seats, attacker, seed));

@@ -1,5 +1,7 @@
 // The skills against the simulator they plan with (noise off, so plans can be checked exactly).
 #include "imbbop/agent/skills.h"
+#include "imbbop/agent/world_model.h"
+#include "imbbop/sim/step.h"
 
 #include <gtest/gtest.h>
 
@@ -71,7 +73,7 @@ TEST(SkillsTest, InterceptionPredictionIsKeptInTheSimulator) {
                     Vec2::FromPolar(rng.Uniform(0.0, 2.0), rng.Uniform(-kPi, kPi)));
     const double reach = p.kickable_area();
     const Belief b0 = ExactBelief(w, kMe);
-    const Interception plan = PredictInterception(p, b0.me(), b0.ball, reach);
+    const Interception plan = PredictInterception(p, b0.me(), b0.ball(), reach);
     if (!plan.reachable) continue;
     ++reachable;
     int k = 0;
@@ -97,7 +99,7 @@ TEST(SkillsTest, KickTowardGivesTheSpeedItPromises) {
     const Belief b = ExactBelief(w, kMe);
     const Vec2 target{rng.Uniform(-30, 30), rng.Uniform(-30, 30)};
     double achieved = 0.0;
-    const BodyCommand c = KickToward(p, b.me(), b.ball, target, 1.2, &achieved);
+    const BodyCommand c = KickToward(p, b.me(), b.ball(), target, 1.2, &achieved);
     if (achieved <= 0.0) continue;
     ApplyBody(p, w, kMe, c);
     Step(p, w);
@@ -106,7 +108,7 @@ TEST(SkillsTest, KickTowardGivesTheSpeedItPromises) {
     EXPECT_NEAR(v.r(), achieved, 1e-6);
     EXPECT_LE(achieved, 1.2 + 1e-12);
     // along the direction from the ball to the target
-    const Vec2 u = (target - b.ball.pos).with_length(1.0);
+    const Vec2 u = (target - b.ball().pos).with_length(1.0);
     EXPECT_NEAR(v.dot(u), v.r(), 1e-6);
     ++checked;
   }
@@ -126,8 +128,8 @@ TEST(SkillsTest, HardShotIsAtLeastAsFastAsOneKickAndKeepsItsPlan) {
                     Vec2{30, 0} + Vec2::FromPolar(rng.Uniform(0.45, 1.0), rng.Uniform(-kPi, kPi)));
     const Vec2 target{52.5, 5.0};
     Belief b = ExactBelief(w, kMe);
-    const double one = model::OneKickSpeed(p, b.me().pos, b.me().body, b.ball.pos, b.ball.vel,
-                                           (target - b.ball.pos).with_length(1.0));
+    const double one = model::OneKickSpeed(p, b.me().pos, b.me().body, b.ball().pos, b.ball().vel,
+                                           (target - b.ball().pos).with_length(1.0));
     model::ShotPlan first;
     ApplyBody(p, w, kMe, HardShot(planner, b, target, 4, &first));
     ASSERT_TRUE(first.valid);
@@ -169,7 +171,7 @@ TEST(SkillsTest, CatchOnlyWhenCatchableAndAllowed) {
   const int g = SlotOf(Side::kRight, 1);
   AddPlayer(p, w, Side::kRight, 1, true, {50, 0}, 180.0);
   TrainerMoveBall(w, {49.0, 0.3});
-  Belief b = ExactBelief(w, g);
+  const Belief b = ExactBelief(w, g);
   BodyCommand c = CatchIfPossible(p, b);
   ASSERT_EQ(c.kind, BodyCommand::Kind::kCatch);
   // the catch it proposes succeeds
@@ -180,12 +182,12 @@ TEST(SkillsTest, CatchOnlyWhenCatchableAndAllowed) {
   TrainerMoveBall(w, {47.0, 0.0});
   EXPECT_EQ(CatchIfPossible(p, ExactBelief(w, g)).kind, BodyCommand::Kind::kNone);
   TrainerMoveBall(w, {49.0, 0.3});
-  b = ExactBelief(w, g);
-  b.catch_ban = 2;
-  EXPECT_EQ(CatchIfPossible(p, b).kind, BodyCommand::Kind::kNone);
-  b = ExactBelief(w, g);
-  b.play_mode = PlayMode::kGoalKickRight;
-  EXPECT_EQ(CatchIfPossible(p, b).kind, BodyCommand::Kind::kNone);
+  World banned = w;
+  banned.players[g].catch_ban = 2;
+  EXPECT_EQ(CatchIfPossible(p, ExactBelief(banned, g)).kind, BodyCommand::Kind::kNone);
+  World goal_kick = w;
+  goal_kick.play_mode = PlayMode::kGoalKickRight;
+  EXPECT_EQ(CatchIfPossible(p, ExactBelief(goal_kick, g)).kind, BodyCommand::Kind::kNone);
   World far = MakeWorld(p, 1);
   far.play_mode = PlayMode::kPlayOn;
   AddPlayer(p, far, Side::kRight, 1, true, {20, 0}, 180.0);

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "imbbop/agent/belief.h"
 #include "imbbop/agent/breakaway_report.h"
+#include "imbbop/agent/world_model.h"
 #include "imbbop/model/imbbop.h"
 #include "imbbop/sim/step.h"
 

@@ -7,9 +7,9 @@
 #include <string>
 #include <vector>
 
-#include "imbbop/agent/belief.h"
 #include "imbbop/agent/breakaway_report.h"
 #include "imbbop/agent/strategy.h"
+#include "imbbop/agent/world_model.h"
 #include "imbbop/experiment/breakaway.h"
 #include "imbbop/model/imbbop.h"
 #include "imbbop/sim/step.h"
@@ -25,15 +25,15 @@ void Play(const Params& params, const std::string& s, const std::string& g, int 
   AddPlayer(params, w, Side::kLeft, 9, false, {0, 0}, 0);
   AddPlayer(params, w, Side::kRight, 1, true, {50, 0}, 180);
   const int ks = SlotOf(Side::kLeft, 9), kg = SlotOf(Side::kRight, 1);
-  auto striker = MakeAgent(params, ParseStrategy(s, Role::kStriker));
-  auto goalie = MakeAgent(params, ParseStrategy(g, Role::kGoalie));
+  auto striker = MakeStartedAgent(params, ParseStrategy(s, Role::kStriker));
+  auto goalie = MakeStartedAgent(params, ParseStrategy(g, Role::kGoalie));
   const experiment::TrialSetup setup;
   experiment::StartTrial(params, setup, w);
   Commands cmds{};
   int trial = 0;
   for (int c = 0; c < cycles; ++c) {
-    cmds[ks] = striker->Act(params, ExactBelief(w, ks));
-    cmds[kg] = goalie->Act(params, ExactBelief(w, kg));
+    cmds[ks] = striker->Act(ExactBelief(w, ks));
+    cmds[kg] = goalie->Act(ExactBelief(w, kg));
     check(w, dynamic_cast<const BreakawayStriker&>(*striker),
           dynamic_cast<const BreakawayGoalie&>(*goalie));
     Step(params, w, cmds);

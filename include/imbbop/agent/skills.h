@@ -4,8 +4,8 @@
 
 #include "imbbop/agent/belief.h"
 #include "imbbop/model/kick.h"
+#include "imbbop/sim/commands.h"
 #include "imbbop/sim/params.h"
-#include "imbbop/sim/step.h"
 
 namespace imbbop::agent {
 

@@ -13,8 +13,8 @@
 #include <vector>
 
 #include "imbbop/agent/belief.h"
+#include "imbbop/sim/commands.h"
 #include "imbbop/sim/params.h"
-#include "imbbop/sim/step.h"
 
 namespace imbbop::agent {
 
@@ -38,16 +38,40 @@ class StrategyError : public std::invalid_argument {
 };
 
 // An agent: one player's decision maker. Strategies never read the World, only the Belief.
+// It is built from its spec alone; the server's parameters reach it once, through Start, before
+// it first acts (on the real server they arrive after connecting).
 class Agent {
  public:
   virtual ~Agent() = default;
-  // This cycle's commands.
-  virtual PlayerCommands Act(const Params& params, const Belief& belief) = 0;
-  // Forget everything about the previous trial.
+  // Gives the agent the server's parameters (kept as a copy); once, before the first Act.
+  // Throws std::logic_error if called a second time.
+  void Start(const Params& params);
+  // Whether Start has been called.
+  bool started() const { return started_; }
+  // This cycle's commands for belief. Throws std::logic_error before Start.
+  PlayerCommands Act(const Belief& belief) {
+    if (!started_) NotStarted();
+    return Decide(belief);
+  }
+  // Forget everything about the previous trial (the parameters stay).
   virtual void Reset() {}
   // The strategy's canonical spec, e.g. "imbbop(margin=1,steal=6)".
   virtual std::string Spec() const = 0;
   // (What a breakaway reports beyond commands: imbbop/agent/breakaway_report.h.)
+
+ protected:
+  // The parameters Start gave (only valid once started()).
+  const Params& params() const { return params_; }
+  // Called by Start once params() holds the parameters: builds what depends on them.
+  virtual void OnStart() {}
+  // This cycle's commands (Act's, once started).
+  virtual PlayerCommands Decide(const Belief& belief) = 0;
+
+ private:
+  [[noreturn]] void NotStarted() const;
+
+  Params params_;
+  bool started_ = false;
 };
 
 // A parsed strategy string: its registered name and parameter values.
@@ -82,8 +106,8 @@ struct StrategyInfo {
   Role role = Role::kStriker;     // the role it plays: ParseStrategy(text, role) finds it
   std::string doc;                // one line for --list
   std::vector<ParamSpec> params;  // in the order spec strings write them
-  // Builds the agent of a spec of this strategy.
-  std::unique_ptr<Agent> (*make)(const Params& params, const StrategySpec& spec) = nullptr;
+  // Builds the agent of a spec of this strategy (not yet started: Agent::Start).
+  std::unique_ptr<Agent> (*make)(const StrategySpec& spec) = nullptr;
   std::vector<StrategyAlias> aliases;  // the paper's aliases of this strategy ("all" picks them)
 };
 
@@ -108,7 +132,10 @@ StrategySpec ParseStrategy(std::string_view text, Role role);
 // strategy given twice (by alias or in full).
 std::vector<StrategySpec> ParseStrategyList(const std::vector<std::string>& items, Role role);
 
-// Builds the agent a spec describes (ParseStrategy's output).
-std::unique_ptr<Agent> MakeAgent(const Params& params, const StrategySpec& spec);
+// Builds the agent a spec describes (ParseStrategy's output), not yet started: it gets the
+// server's parameters by Agent::Start before it acts.
+std::unique_ptr<Agent> MakeAgent(const StrategySpec& spec);
+// MakeAgent(spec), then Start(params): for a simulation, where the parameters are known at once.
+std::unique_ptr<Agent> MakeStartedAgent(const Params& params, const StrategySpec& spec);
 
 }  // namespace imbbop::agent

@@ -18,8 +18,6 @@ constexpr Side Opponent(Side s) {
 constexpr int Sign(Side s) {
   return static_cast<int>(s);
 }
-// "l", "r" or "n".
-std::string_view SideChar(Side s);
 
 // rcssserver's play modes (the ones a referee of this simulator can set; the rest of a full
 // game's modes, offside, fouls, penalties, halves, have names ready for later).

@@ -8,19 +8,11 @@
 #include "imbbop/geom/vec2.h"
 #include "imbbop/sim/play_mode.h"
 #include "imbbop/sim/rng.h"
+#include "imbbop/sim/slot.h"
 
 namespace imbbop {
 
 struct Params;
-
-// Players per team.
-inline constexpr int kTeamSize = 11;
-// Player slots: left 1..11 are slots 0..10, right 1..11 are slots 11..21.
-inline constexpr int kMaxPlayers = 2 * kTeamSize;
-// The slot of side's player unum (1..11).
-constexpr int SlotOf(Side side, int unum) {
-  return (side == Side::kLeft ? 0 : kTeamSize) + unum - 1;
-}
 
 // The ball.
 struct Ball {

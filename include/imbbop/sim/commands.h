@@ -1,0 +1,41 @@
+// What a player sends the server in a cycle: at most one body command and a turn_neck, as
+// rcssserver's protocol has them (the World-free half of step.h, for agents).
+#pragma once
+
+#include <array>
+#include <cstdint>
+
+#include "imbbop/sim/slot.h"
+
+namespace imbbop {
+
+// One body command (a player's first body command in a cycle counts; later ones are ignored).
+struct BodyCommand {
+  enum class Kind : std::uint8_t { kNone, kDash, kTurn, kKick, kCatch, kMove };
+  Kind kind = Kind::kNone;
+  double a = 0.0;  // dash/kick power, turn moment (deg), catch direction (deg), move x (m)
+  double b = 0.0;  // dash/kick direction (deg), move y (m)
+
+  // (dash power dir): power in [min_dash_power, max_dash_power], dir deg relative to the body.
+  static BodyCommand Dash(double power, double dir = 0.0) { return {Kind::kDash, power, dir}; }
+  // (turn moment): moment deg.
+  static BodyCommand Turn(double moment) { return {Kind::kTurn, moment, 0.0}; }
+  // (kick power dir): dir deg relative to the body.
+  static BodyCommand Kick(double power, double dir) { return {Kind::kKick, power, dir}; }
+  // (catch dir): dir deg relative to the body.
+  static BodyCommand Catch(double dir) { return {Kind::kCatch, dir, 0.0}; }
+  // (move x y): in the player's own side's frame, as a client sends it (m).
+  static BodyCommand Move(double x, double y) { return {Kind::kMove, x, y}; }
+};
+
+// What one player sends in a cycle.
+struct PlayerCommands {
+  BodyCommand body;          // at most one body command
+  bool turn_neck = false;    // whether a turn_neck is sent too
+  double neck_moment = 0.0;  // deg
+};
+
+// Every player's commands for one cycle, by slot.
+using Commands = std::array<PlayerCommands, kMaxPlayers>;
+
+}  // namespace imbbop
