@@ -98,6 +98,7 @@ target_include_directories(imbbop_agent PRIVATE
 imbbop_add_layer(io
   SOURCES src/io/server_conf.cc src/io/protocol.cc src/io/trace.cc src/io/rcg.cc
           src/io/input_file.cc src/io/explain_json.cc src/io/report_text.cc
+          src/io/rcg_read.cc src/io/replay_json.cc
   DEPS imbbop::model nlohmann_json::nlohmann_json PRIVATE fmt::fmt)
 # the pictures (the shot picture and its SVG / matplotlib writer), shared by the CLI and others
 imbbop_add_layer(draw
@@ -106,8 +107,8 @@ imbbop_add_layer(draw
 imbbop_add_layer(experiment
   SOURCES src/experiment/stats.cc src/experiment/breakaway.cc src/experiment/findings.cc
           src/experiment/results.cc src/experiment/report.cc src/experiment/trials.cc
-          src/experiment/result_set.cc
-  DEPS imbbop::agent PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
+          src/experiment/result_set.cc src/experiment/annotate.cc
+  DEPS imbbop::agent imbbop::io PRIVATE fmt::fmt)
 
 install(DIRECTORY include/imbbop DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 # imbbop::imbbop: every layer at once (the CLI executable owns the plain name "imbbop")
@@ -133,12 +134,24 @@ if(IMBBOP_TOOLS)
     tools/imbbop/main.cc tools/imbbop/cmd_demo.cc tools/imbbop/cmd_params.cc
     tools/imbbop/cmd_conformance.cc tools/imbbop/cmd_shot.cc
     tools/imbbop/cmd_breakaway.cc tools/imbbop/cmd_reproduce.cc tools/imbbop/python.cc
-    tools/imbbop/sim_options.cc)
+    tools/imbbop/sim_options.cc tools/imbbop/cmd_view.cc tools/imbbop/view_trials.cc)
   # the figure script, embedded so that an installed imbbop needs no source tree
   file(READ ${PROJECT_SOURCE_DIR}/scripts/figure2.py IMBBOP_FIGURE2_PY)
   file(WRITE ${PROJECT_BINARY_DIR}/generated/figure2_py.h
        "// generated from scripts/figure2.py\n#pragma once\ninline constexpr const char* kFigure2Script = R\"PY(${IMBBOP_FIGURE2_PY})PY\";\n")
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scripts/figure2.py)
+  # the replay viewer's page, script and styles (imbbop view inlines them into every page)
+  set(IMBBOP_VIEWER_ASSETS "// generated from tools/imbbop/view/\n#pragma once\n")
+  foreach(asset html css js)
+    set(asset_file ${PROJECT_SOURCE_DIR}/tools/imbbop/view/viewer.${asset})
+    file(READ ${asset_file} IMBBOP_ASSET)
+    string(TOUPPER ${asset} ASSET)
+    string(APPEND IMBBOP_VIEWER_ASSETS
+           "inline constexpr const char* kViewer${ASSET} = R\"IMBBOPVIEW(${IMBBOP_ASSET})IMBBOPVIEW\";\n")
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${asset_file})
+  endforeach()
+  file(CONFIGURE OUTPUT ${PROJECT_BINARY_DIR}/generated/viewer_assets.h
+       CONTENT "${IMBBOP_VIEWER_ASSETS}" @ONLY)
   target_include_directories(imbbop PRIVATE ${PROJECT_BINARY_DIR}/generated)
   target_compile_definitions(imbbop PRIVATE IMBBOP_VERSION="${PROJECT_VERSION}")
   target_link_libraries(imbbop PRIVATE imbbop::sim imbbop::model imbbop::agent imbbop::experiment imbbop::io imbbop::draw CLI11::CLI11 fmt::fmt imbbop_options)

@@ -28,7 +28,7 @@ add_link_options(${IMBBOP_FUZZ_SANITIZE})
 set(IMBBOP_WERROR OFF CACHE BOOL "" FORCE)
 add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/.. imbbop EXCLUDE_FROM_ALL)
 
-foreach(name conf trace protocol)
+foreach(name conf trace protocol replay)
   add_executable(${name}_fuzz ${name}_fuzz.cc)
   target_link_libraries(${name}_fuzz PRIVATE imbbop::io imbbop::sim)
   target_link_options(${name}_fuzz PRIVATE -fsanitize=fuzzer)

@@ -36,11 +36,12 @@ cmake --build "$build" -j "${JOBS:-2}" >/dev/null
 
 mkdir -p "$build/crashes"
 status=0
-for name in conf trace protocol; do
+for name in conf trace protocol replay; do
   case $name in
     conf) seeds=$root/tests/data/conf ;;
     trace) seeds=$root/tests/data/traces ;;
     protocol) seeds=$root/fuzz/corpus/protocol ;;
+    replay) seeds=$root/tests/data/rcg ;;
   esac
   if [ $smoke = 1 ]; then
     corpus=$probe/$name

@@ -11,7 +11,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   try {
     const imbbop::io::Trace trace = imbbop::io::ParseTrace(text, "fuzz.jsonl");
-    (void)imbbop::io::Replay(trace);
+    (void)imbbop::io::ReplayTrace(trace);
   } catch (const imbbop::io::TraceError&) {
   }
   return 0;

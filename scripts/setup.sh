@@ -7,6 +7,7 @@ packages=(
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libfmt-dev
   python3 python3-matplotlib
+  chromium chromium-driver python3-selenium python3-pytest
 )
 
 missing=()

@@ -41,3 +41,11 @@ add_test(NAME include_layering
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_includes.py ${PROJECT_SOURCE_DIR})
 add_test(NAME include_layering_self_test
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_includes.py --self-test)
+
+# the replay viewer in a real browser (headless Debian chromium, selenium, pytest); the
+# screenshots stay in build/browser
+add_test(NAME browser_viewer
+         COMMAND /usr/bin/python3 -m pytest -q -p no:cacheprovider -rA ${CMAKE_CURRENT_SOURCE_DIR}/browser)
+set_tests_properties(browser_viewer PROPERTIES
+  ENVIRONMENT "IMBBOP=$<TARGET_FILE:imbbop>;IMBBOP_BROWSER_OUT=${PROJECT_BINARY_DIR}/browser"
+  LABELS browser TIMEOUT 900)

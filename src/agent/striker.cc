@@ -65,6 +65,7 @@ void ShotContext::Rate() const {
   const model::ShotExplain e = s.Shots(*belief_).ExplainAt(in, target_);
   prediction_ = {e.ball_to_goalie_cycles, e.goalie_to_ball_cycles};
   margin_ = e.shot_margin();
+  blocking_point_ = e.blocking_point;
 }
 
 void Striker::OnStart() {
@@ -79,6 +80,34 @@ void Striker::Reset() {
   kicks_done_ = 0;
   across_y_ = 0.0;
   shot_.reset();
+  decided_ = false;
+}
+
+void Striker::Record(const Belief& b, const ShotContext& c, const model::ShotModel& shots,
+                     int chosen, bool at_end) {
+  c.Rate();  // rating is pure: forcing it changes no decision
+  DecisionRecord& r = record_;
+  r.time = b.time();
+  r.side = b.me().side;
+  r.unum = b.me().unum;
+  r.ball = b.ball().pos;
+  r.targets = shots.targets();
+  r.chosen = chosen;
+  r.aim = c.target_;
+  r.rated = true;
+  r.planned = c.plan_.valid;
+  r.shot_speed = c.plan_.valid ? c.plan_.speed : 0.0;
+  r.shot_kicks = c.plan_.valid ? c.plan_.kicks : 0;
+  r.has_blocking_point = c.goalie_ != nullptr && c.plan_.valid;
+  r.blocking_point = r.has_blocking_point ? c.blocking_point_ : Vec2{};
+  r.T = c.prediction_.T;
+  r.t = c.prediction_.t;
+  r.shot_margin = c.margin_;
+  r.cycles_to_steal = c.cycles_to_steal;
+  r.goal_distance = c.goal_distance;
+  r.at_end = at_end;
+  r.shoot = false;
+  decided_ = true;
 }
 
 bool Striker::ContinueShot(const Belief& b, PlayerCommands& out) {
@@ -104,6 +133,7 @@ bool Striker::ContinueShot(const Belief& b, PlayerCommands& out) {
 
 PlayerCommands Striker::Decide(const Belief& b) {
   PlayerCommands out;
+  decided_ = false;
   if (b.play_mode() != PlayMode::kPlayOn) return out;
   const Params& params = this->params();
   const PlayerBelief& me = b.me();
@@ -146,7 +176,9 @@ PlayerCommands Striker::Decide(const Belief& b) {
   const Vec2 across{goal.x - sign * options_.across_x, across_y_};
   const bool at_end =
       ball.pos.dist(across) < options_.end_radius || sign * ball.pos.x > goal.x * sign - 3.0;
+  if (recording_) Record(b, c, shots, chosen, at_end);
   if ((at_end || ShouldShoot(c)) && c.plan().valid) {
+    if (recording_) record_.shoot = true;
     const model::ShotPlan& plan = c.plan();
     shot_ = ShotRecord{
         b.time(), c.goal_distance, c.shot_margin(), c.cycles_to_steal, plan.speed, plan.kicks, 0,

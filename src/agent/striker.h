@@ -78,6 +78,7 @@ class ShotContext {
   mutable double margin_ = 0.0;
   mutable model::Prediction prediction_;
   mutable Vec2 target_;
+  mutable Vec2 blocking_point_;  // m, of the rated shot (with a goalie and a plan)
 };
 
 class Striker : public Agent, public BreakawayStriker {
@@ -85,6 +86,11 @@ class Striker : public Agent, public BreakawayStriker {
   explicit Striker(const StrikerOptions& options = {}) : options_(options) {}
   void Reset() override;
   std::optional<ShotRecord> shot() const override { return shot_; }
+  void RecordDecisions(bool on) override {
+    recording_ = on;
+    decided_ = false;
+  }
+  const DecisionRecord* last_decision() const override { return decided_ ? &record_ : nullptr; }
 
  protected:
   // Whether to shoot now.
@@ -101,6 +107,9 @@ class Striker : public Agent, public BreakawayStriker {
   }
   // Sends this cycle's kick of the shot being made (committed_); false if the ball is lost.
   bool ContinueShot(const Belief& b, PlayerCommands& out);
+  // Fills record_ from this cycle's context c (rating it) before the decision.
+  void Record(const Belief& b, const ShotContext& c, const model::ShotModel& shots, int chosen,
+              bool at_end);
 
   StrikerOptions options_;
   // built by OnStart:
@@ -112,6 +121,9 @@ class Striker : public Agent, public BreakawayStriker {
   Vec2 target_;
   double across_y_ = 0.0;  // m, the dribble target's side, chosen once per trial (0: not yet)
   std::optional<ShotRecord> shot_;
+  bool recording_ = false;  // RecordDecisions(true): record_ is filled each cycle it decides
+  bool decided_ = false;    // record_ holds the last Act's decision
+  DecisionRecord record_;
 };
 
 // The paper's condition 1 as the generic IMBBOP rule: the shot-margin T - t is below margin

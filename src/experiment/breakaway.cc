@@ -134,7 +134,8 @@ class TrialRunner {
         setup_(setup),
         striker_(agent::MakeStartedAgent(params, striker)),
         goalie_(agent::MakeStartedAgent(params, goalie)),
-        seats_{agent::Seat(kStriker, striker_.get()), agent::Seat(kGoalie, goalie_.get())} {}
+        seats_{agent::Seat(kStriker, striker_.get()), agent::Seat(kGoalie, goalie_.get())},
+        reporter_(dynamic_cast<agent::BreakawayStriker*>(striker_.get())) {}
 
   // Runs the trial seeded seed for at most budget cycles; false if the budget ran out first (the
   // trial is then not counted). used receives the cycles. start_time is the trial's place on
@@ -150,11 +151,16 @@ class TrialRunner {
     striker_->Reset();
     goalie_->Reset();
     for (agent::Seat& seat : seats_) seat.world_model.Forget();
+    // the striker records its decisions only for an observer that wants them
+    const bool decisions =
+        observer != nullptr && reporter_ != nullptr && observer->WantsDecisions();
+    if (reporter_ != nullptr) reporter_->RecordDecisions(decisions);
     TrialTracker tracker;
     tracker.Begin(w, seed);
     Commands cmds{};
     *used = 0;
     while (*used < budget) {
+      if (decisions) before_ = w;  // the world the agents decide on
       const Events ev = agent::PlayCycle(params_, w, seats_, cmds);
       ++*used;
       if (observer != nullptr) {
@@ -164,6 +170,14 @@ class TrialRunner {
         shown.score[0] += score_[0];
         shown.score[1] += score_[1];
         observer->OnCycle(shown);
+        if (decisions) {
+          if (const agent::DecisionRecord* d = reporter_->last_decision(); d != nullptr) {
+            before_.time += start_time;
+            before_.score[0] += score_[0];
+            before_.score[1] += score_[1];
+            observer->OnDecision(before_, shown, *d);
+          }
+        }
       }
       if (tracker.Observe(params_, setup_, w, ev, *striker_)) {
         *rec = tracker.rec();
@@ -183,6 +197,8 @@ class TrialRunner {
   std::unique_ptr<agent::Agent> striker_, goalie_;
   World world_;
   std::array<agent::Seat, 2> seats_;  // the striker's and the goalie's
+  agent::BreakawayStriker* reporter_;  // the striker's reports (nullptr: it has none)
+  World before_;                       // with decisions observed: the world before the step
   std::array<int, 2> score_{};        // the pairing's score before this trial
 };
 

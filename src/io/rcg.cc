@@ -13,6 +13,8 @@
 
 #include <fmt/format.h>
 
+#include "rcg_show.h"
+
 namespace imbbop::io {
 namespace {
 
@@ -135,10 +137,7 @@ void AppendLine(std::string& out, std::string_view head, const std::vector<Group
   out += ")\n";
 }
 
-// v rounded to 1 / scale, without a negative zero.
-double Round(double v, double scale) {
-  return std::round(v * scale) / scale + 0.0;
-}
+using detail::Round;
 
 bool ValidTeamName(const std::string& name) {
   return name.find_first_of(" \t\n\r\v\f()\"") == std::string::npos;
@@ -306,31 +305,25 @@ void RcgWriter::Write(const World& w) {
   const Ball& b = w.ball;
   fmt::format_to(out, "(show {} ((b) {} {} {} {})", w.time, Round(b.pos.x, 1e4),
                  Round(b.pos.y, 1e4), Round(b.vel.x, 1e4), Round(b.vel.y, 1e4));
+  const std::array<std::uint32_t, kMaxPlayers> states =
+      detail::ShowStates(w, !wrote_, last_catches_);
   for (int slot = 0; slot < kMaxPlayers; ++slot) {
     const Player& p = w.players[slot];
     const bool left = slot < kTeamSize;
     const int unum = slot % kTeamSize + 1;
     const CommandCounts& c = p.counts;
-    const bool caught = wrote_ && c.catch_ > last_catches_[slot];
-    last_catches_[slot] = c.catch_;
     fmt::format_to(out, " (({} {}) 0 ", left ? 'l' : 'r', unum);
     if (p.enabled) {
-      unsigned state = 0x1;
-      if (p.goalie) state |= 0x8;
-      if (p.kicked) state |= 0x2;
-      if (caught) state |= 0x10;
       fmt::format_to(out,
                      "{:#x} {} {} {} {} {} {} (v h {}) (fp 0 0) (s {:.6g} {:.6g} {:.6g} {:.6g})",
-                     state, Round(p.pos.x, 1e4), Round(p.pos.y, 1e4), Round(p.vel.x, 1e4),
+                     states[slot], Round(p.pos.x, 1e4), Round(p.pos.y, 1e4), Round(p.vel.x, 1e4),
                      Round(p.vel.y, 1e4), Round(p.body, 1e3), Round(p.neck, 1e3), view_width_,
                      p.stamina + 0.0, p.effort + 0.0, p.recovery + 0.0, p.capacity + 0.0);
     } else {
-      // rcssserver's parking spot beyond the top touchline
-      const double x = -3.0 * unum * (left ? 1.0 : -1.0) + 0.0;
-      const double y = -Params::kPitchWidth / 2.0 - 3.0;
-      fmt::format_to(out, "0 {} {} 0 0 0 0 (v h {}) (fp 0 0) (s {:.6g} {:.6g} {:.6g} {:.6g})", x, y,
-                     view_width_, stamina_max_ + 0.0, effort_init_ + 0.0, recover_init_ + 0.0,
-                     capacity_ + 0.0);
+      const Vec2 park = detail::ParkingSpot(slot);
+      fmt::format_to(out, "0 {} {} 0 0 0 0 (v h {}) (fp 0 0) (s {:.6g} {:.6g} {:.6g} {:.6g})",
+                     park.x, park.y, view_width_, stamina_max_ + 0.0, effort_init_ + 0.0,
+                     recover_init_ + 0.0, capacity_ + 0.0);
     }
     fmt::format_to(out, " (c {} {} {} {} {} {} 0 0 0 0 0 0))", c.kick, c.dash, c.turn, c.catch_,
                    c.move, c.turn_neck);
@@ -380,5 +373,32 @@ void RcgWriter::Close() {
   }
   committed_ = true;
 }
+
+namespace detail {
+
+std::array<std::uint32_t, kMaxPlayers> ShowStates(const World& w, bool first,
+                                                  std::array<int, kMaxPlayers>& last_catches) {
+  std::array<std::uint32_t, kMaxPlayers> states{};
+  for (int slot = 0; slot < kMaxPlayers; ++slot) {
+    const Player& p = w.players[slot];
+    const bool caught = !first && p.counts.catch_ > last_catches[slot];
+    last_catches[slot] = p.counts.catch_;
+    if (!p.enabled) continue;
+    std::uint32_t state = 0x1;
+    if (p.goalie) state |= 0x8;
+    if (p.kicked) state |= 0x2;
+    if (caught) state |= 0x10;
+    states[slot] = state;
+  }
+  return states;
+}
+
+Vec2 ParkingSpot(int slot) {
+  const bool left = slot < kTeamSize;
+  const int unum = slot % kTeamSize + 1;
+  return {-3.0 * unum * (left ? 1.0 : -1.0) + 0.0, -Params::kPitchWidth / 2.0 - 3.0};
+}
+
+}  // namespace detail
 
 }  // namespace imbbop::io

@@ -458,7 +458,7 @@ std::string Key(const Trace& tr, int slot) {
 
 }  // namespace
 
-ConformanceResult Replay(const Trace& trace, std::vector<std::string>* log) {
+ConformanceResult ReplayTrace(const Trace& trace, std::vector<std::string>* log) {
   const Params params = TraceParams(trace);
   World w = TraceInitialWorld(params, trace);
   ConformanceResult r;

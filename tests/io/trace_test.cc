@@ -45,7 +45,7 @@ TEST(TraceTest, LoadsARealTrace) {
 }
 
 TEST(TraceTest, ReplayOfARealTraceIsWithinPrintPrecision) {
-  const ConformanceResult r = Replay(LoadTrace(kData + "/traces/stamina_dash100_300.jsonl"));
+  const ConformanceResult r = ReplayTrace(LoadTrace(kData + "/traces/stamina_dash100_300.jsonl"));
   EXPECT_TRUE(r.passed());
   EXPECT_EQ(r.steps, 300);
   EXPECT_LE(r.pos.ratio, 1.0);
@@ -60,7 +60,7 @@ TEST(TraceTest, ACorruptedTraceFails) {
   ASSERT_NE(at, std::string::npos);
   text.replace(at, from.size(), "\"pos\": [-19.401, 10.0]");
   const std::string path = TempFile("corrupt.jsonl", text);
-  const ConformanceResult r = Replay(LoadTrace(path));
+  const ConformanceResult r = ReplayTrace(LoadTrace(path));
   EXPECT_FALSE(r.passed());
   EXPECT_EQ(r.pos.step, 1);
   EXPECT_EQ(RunImbbop("conformance " + path), 1);
@@ -88,7 +88,7 @@ TEST(TraceTest, BadTracesAreInputErrors) {
   text.replace(at + 2, 10, "(fly 100)");
   const std::string unknown = TempFile("unknown.jsonl", text);
   try {
-    Replay(LoadTrace(unknown));
+    ReplayTrace(LoadTrace(unknown));
     ADD_FAILURE() << "no error for an unknown command";
   } catch (const TraceError& e) {
     EXPECT_NE(std::string(e.what()).find(":3:"), std::string::npos) << e.what();
@@ -134,7 +134,7 @@ void ExpectBadTrace(const std::string& name, const std::string& text, int line,
   const std::string path = (test::Scratch() / name).string();
   std::ofstream(path, std::ios::binary) << text;
   try {
-    Replay(LoadTrace(path));
+    ReplayTrace(LoadTrace(path));
     ADD_FAILURE() << name << ": no error";
   } catch (const TraceError& e) {
     const std::string msg = e.what();
@@ -151,7 +151,7 @@ void ExpectBadTrace(const std::string& name, const std::string& text, int line,
 TEST(TraceTest, SmallTraceReplays) {
   const std::string path = (test::Scratch() / "small.jsonl").string();
   std::ofstream(path) << Text(SmallTrace());
-  EXPECT_TRUE(Replay(LoadTrace(path)).passed());
+  EXPECT_TRUE(ReplayTrace(LoadTrace(path)).passed());
 }
 
 TEST(TraceTest, DeeplyNestedCommandsAreErrorsNotStackOverflows) {

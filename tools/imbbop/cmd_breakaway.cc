@@ -28,8 +28,11 @@
 
 #include <fmt/core.h>
 
+#include "checks.h"
 #include "commands.h"
+#include "created_dirs.h"
 #include "imbbop/agent/strategy.h"
+#include "imbbop/experiment/annotate.h"
 #include "imbbop/experiment/breakaway.h"
 #include "imbbop/experiment/result_set.h"
 #include "imbbop/experiment/results.h"
@@ -39,8 +42,6 @@
 #include "imbbop/io/rcg.h"
 #include "imbbop/io/server_conf.h"
 #include "imbbop/sim/params.h"
-#include "checks.h"
-#include "created_dirs.h"
 #include "sim_options.h"
 
 #ifndef IMBBOP_VERSION
@@ -72,6 +73,7 @@ struct BreakawayArgs {
   std::string out;
   std::string rcg;
   std::int64_t rcg_cycles = 10000;
+  bool annotate = false;  // --annotate: NAME.annotations.json beside each NAME.rcg
 };
 
 // the validated study and where its output goes
@@ -81,6 +83,7 @@ struct Plan {
   std::string out;  // result directory, or empty
   std::string rcg;  // game log directory, or empty
   std::int64_t rcg_cycles = 0;
+  bool annotate = false;  // the striker's reasoning beside each game log
   std::string trials;  // per-trial evidence file, or empty
   std::vector<std::string> warnings;  // about the parameters, shown once the input is known good
 };
@@ -148,7 +151,8 @@ std::string CanonicalCommand(const Plan& p, const SimOptions& sim) {
                      c.setup.trial_cycle_limit);
   if (!p.out.empty()) cmd += " --out " + ShellQuote(p.out);
   if (!p.rcg.empty())
-    cmd += fmt::format(" --rcg {} --rcg-cycles {}", ShellQuote(p.rcg), p.rcg_cycles);
+    cmd += fmt::format(" --rcg {} --rcg-cycles {}{}", ShellQuote(p.rcg), p.rcg_cycles,
+                       p.annotate ? " --annotate" : "");
   cmd += fmt::format(" --reset-cycles {}", c.setup.reset_cycles);
   if (!p.trials.empty()) cmd += " --trials " + ShellQuote(p.trials);
   return cmd;
@@ -189,6 +193,10 @@ Plan Validate(const BreakawayArgs& a) {
   }
   if (a.trial_limit <= 0) throw InputError("--trial-limit must be > 0");
   if (a.rcg_cycles <= 0) throw InputError("--rcg-cycles must be > 0");
+  if (a.annotate && a.rcg.empty()) {
+    throw InputError(
+        "--annotate needs --rcg DIR (the annotations are written beside the game logs)");
+  }
   if (a.reset_cycles < -1 || a.reset_cycles > 100000) {
     throw InputError("--reset-cycles must be in [0, 100000]");
   }
@@ -235,6 +243,7 @@ Plan Validate(const BreakawayArgs& a) {
   p.out = a.out;
   p.rcg = a.rcg;
   p.rcg_cycles = a.rcg_cycles;
+  p.annotate = a.annotate;
   p.meta.command = CanonicalCommand(p, a.sim);
   return p;
 }
@@ -312,21 +321,24 @@ std::int64_t RcgBudget(const Plan& p) {
       {c.cycles_per_pairing, std::max<std::int64_t>(1, c.setup.shard_cycles), p.rcg_cycles});
 }
 
-// the game log file names, one per cell: STRIKER-vs-GOALIE.rcg
-std::vector<std::string> RcgNames(const Plan& p) {
+// the game log file names, one per cell: STRIKER-vs-GOALIE + extension (".rcg", or
+// ".annotations.json" for the annotations beside it)
+std::vector<std::string> RcgNames(const Plan& p, const char* extension = ".rcg") {
   const experiment::StudyConfig& c = p.config;
   const std::size_t ng = c.goalies.size();
   std::vector<std::string> names(c.strikers.size() * ng);
   for (std::size_t i = 0; i < names.size(); ++i) {
-    names[i] =
-        FileWord(c.strikers[i / ng].Label()) + "-vs-" + FileWord(c.goalies[i % ng].Label()) + ".rcg";
+    names[i] = FileWord(c.strikers[i / ng].Label()) + "-vs-" + FileWord(c.goalies[i % ng].Label()) +
+               extension;
   }
   return names;
 }
 
 // Re-runs each pairing's first shard (the seed RunStudy gives it) for RcgBudget cycles with
-// every cycle written to paths[cell] (staged files of the run's ResultSet).
-void WriteGameLogs(const Plan& p, const std::vector<std::string>& paths, bool progress) {
+// every cycle written to paths[cell] and, with --annotate, the striker's decisions to
+// annotation_paths[cell] (staged files of the run's ResultSet).
+void WriteGameLogs(const Plan& p, const std::vector<std::string>& paths,
+                   const std::vector<std::string>& annotation_paths, bool progress) {
   const experiment::StudyConfig& c = p.config;
   const std::size_t ng = c.goalies.size();
   const std::size_t cells = c.strikers.size() * ng;
@@ -343,9 +355,21 @@ void WriteGameLogs(const Plan& p, const std::vector<std::string>& paths, bool pr
       try {
         io::RcgWriter writer(paths[i], c.params, "Striker", "Goalie");
         RcgObserver observer(writer);
-        experiment::RunPairing(c.params, c.strikers[i / ng], c.goalies[i % ng], budget,
-                               experiment::ShardSeed(c.seed, i, 0), c.setup, &observer);
-        writer.Close();
+        const agent::StrategySpec& striker = c.strikers[i / ng];
+        const agent::StrategySpec& goalie = c.goalies[i % ng];
+        if (p.annotate) {
+          // the same play (recording decisions changes none): every decision at its show time
+          experiment::AnnotationBuilder annotations(c.params, striker, goalie);
+          experiment::AnnotatingObserver annotating(annotations, &observer);
+          experiment::RunPairing(c.params, striker, goalie, budget,
+                                 experiment::ShardSeed(c.seed, i, 0), c.setup, &annotating);
+          writer.Close();
+          experiment::WriteNewFile(annotation_paths[i], annotations.Dump() + "\n");
+        } else {
+          experiment::RunPairing(c.params, striker, goalie, budget,
+                                 experiment::ShardSeed(c.seed, i, 0), c.setup, &observer);
+          writer.Close();
+        }
       } catch (...) {
         const std::lock_guard<std::mutex> lock(error_mutex);
         if (!error) error = std::current_exception();
@@ -394,7 +418,7 @@ void RunBreakaway(const BreakawayArgs& a) {
   // last (experiment::ResultSet): a directory never mixes two runs' files under its manifest
   experiment::ResultSet files(p.meta.command);
   std::string json_stage, csv_stage, trials_stage;
-  std::vector<std::string> rcg_stage;
+  std::vector<std::string> rcg_stage, annotation_stage;
   try {
     if (!p.out.empty()) {
       json_stage = files.Add(p.out, "breakaway.json");
@@ -407,6 +431,11 @@ void RunBreakaway(const BreakawayArgs& a) {
     }
     if (!p.rcg.empty()) {
       for (const std::string& name : RcgNames(p)) rcg_stage.push_back(files.Add(p.rcg, name));
+      if (p.annotate) {
+        for (const std::string& name : RcgNames(p, ".annotations.json")) {
+          annotation_stage.push_back(files.Add(p.rcg, name));
+        }
+      }
     }
   } catch (const std::exception& e) {
     throw InputError(e.what());
@@ -460,7 +489,7 @@ void RunBreakaway(const BreakawayArgs& a) {
       throw InputError(fmt::format("--trials: {}", e.what()));
     }
   }
-  if (!p.rcg.empty()) WriteGameLogs(p, rcg_stage, tty);
+  if (!p.rcg.empty()) WriteGameLogs(p, rcg_stage, annotation_stage, tty);
   try {
     files.Commit();
   } catch (const std::runtime_error& e) {
@@ -478,8 +507,9 @@ void RunBreakaway(const BreakawayArgs& a) {
   std::fflush(stdout);
 
   if (!p.rcg.empty()) {
-    fmt::print("wrote {} game log{} (the first {} cycles of each pairing) to {}\n",
-               rcg_stage.size(), rcg_stage.size() == 1 ? "" : "s", RcgBudget(p), p.rcg);
+    fmt::print("wrote {} game log{}{} (the first {} cycles of each pairing) to {}\n",
+               rcg_stage.size(), rcg_stage.size() == 1 ? "" : "s",
+               p.annotate ? " with annotations" : "", RcgBudget(p), p.rcg);
     std::fflush(stdout);
   }
 }
@@ -554,6 +584,11 @@ void AddBreakaway(CLI::App& app) {
       ->transform(Integer<std::int64_t>())
       ->capture_default_str()
       ->needs(rcg);
+  sub->add_flag("--annotate", a->annotate,
+                "With --rcg: also write DIR/STRIKER-vs-GOALIE.annotations.json beside each log, "
+                "the striker's reasoning in every cycle it decided (shot-targets, aim, "
+                "blocking-point, T, t, shot-margin, cycles-to-steal, the breakaway cone, the "
+                "decision; for imbbop view)");
   sub->callback([a] { RunBreakaway(*a); });
 }
 

@@ -46,7 +46,7 @@ void AddConformance(CLI::App& app) {
       io::ConformanceResult r;
       std::vector<std::string> log;
       try {
-        r = io::Replay(t, *verbose ? &log : nullptr);
+        r = io::ReplayTrace(t, *verbose ? &log : nullptr);
       } catch (const io::TraceError& e) {
         throw InputError(e.what());
       }

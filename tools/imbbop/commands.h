@@ -31,5 +31,6 @@ void AddConformance(CLI::App& app);
 void AddShot(CLI::App& app);
 void AddBreakaway(CLI::App& app);
 void AddReproduce(CLI::App& app);
+void AddView(CLI::App& app);
 
 }  // namespace imbbop::cli

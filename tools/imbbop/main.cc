@@ -40,6 +40,7 @@ int main(int argc, char** argv) {
   AddShot(app);
   AddBreakaway(app);
   AddReproduce(app);
+  AddView(app);
 
   try {
     app.parse(argc, argv);

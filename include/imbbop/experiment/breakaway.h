@@ -11,6 +11,7 @@
 #include <string_view>
 #include <vector>
 
+#include "imbbop/agent/breakaway_report.h"
 #include "imbbop/agent/strategy.h"
 #include "imbbop/sim/params.h"
 #include "imbbop/sim/world.h"
@@ -140,6 +141,15 @@ class CycleObserver {
   virtual void OnCycle(const World& world) = 0;
   // Called when a trial ends, with its record.
   virtual void OnTrialEnd(const TrialRecord&) {}
+  // Whether it wants the striker's decisions (OnDecision); asked at each trial's start. Only
+  // then does the striker record them (and rate its shot every cycle); the play is the same.
+  virtual bool WantsDecisions() const { return false; }
+  // Called after OnCycle in every cycle the striker had the ball and decided, with the world it
+  // decided on (before the step) and the world OnCycle just had (after it), both on the
+  // pairing's clock and score, and the striker's own record of the decision (its time is the
+  // trial world's clock, without the pairing's offset).
+  virtual void OnDecision(const World& /*decided_on*/, const World& /*shown*/,
+                          const agent::DecisionRecord& /*decision*/) {}
 };
 
 // The world at the start of a trial, by trainer commands only: the striker (left 9) and the

@@ -15,6 +15,17 @@ inline constexpr std::size_t kMaxConfBytes = std::size_t{16} << 20;
 // Largest conformance trace read (imbbop conformance), in bytes (256 MiB).
 inline constexpr std::size_t kMaxTraceBytes = std::size_t{256} << 20;
 
+// Largest game log read (imbbop view), in bytes (512 MiB: a whole 6,000-cycle ULG6 game with 22
+// players is about 14 MB, its JSON log about 45 MB).
+inline constexpr std::size_t kMaxReplayBytes = std::size_t{512} << 20;
+
+// Most shows (frames) read from one game log or recorded in one replay, in frames (a full game
+// with extra time and penalties has fewer than 20,000; a frame takes about 1.5 kB in memory).
+inline constexpr std::size_t kMaxReplayFrames = 200000;
+
+// Most distinct play mode names in one game log, in names (rcssserver has 52).
+inline constexpr std::size_t kMaxReplayModes = 256;
+
 // --- nesting ----------------------------------------------------------------------------------
 
 // Deepest nesting of parentheses in one protocol command (player, trainer), in levels

@@ -127,6 +127,6 @@ double PrintTolerance(double printed);
 // Replays trace through the simulator and measures the worst errors; with log, appends one line
 // per record that is beyond tolerance (ours vs the server's). Throws TraceError for a command
 // the simulator cannot parse.
-ConformanceResult Replay(const Trace& trace, std::vector<std::string>* log = nullptr);
+ConformanceResult ReplayTrace(const Trace& trace, std::vector<std::string>* log = nullptr);
 
 }  // namespace imbbop::io
