@@ -107,7 +107,7 @@ imbbop_add_layer(draw
 imbbop_add_layer(experiment
   SOURCES src/experiment/stats.cc src/experiment/breakaway.cc src/experiment/findings.cc
           src/experiment/results.cc src/experiment/report.cc src/experiment/trials.cc
-          src/experiment/result_set.cc src/experiment/annotate.cc
+          src/experiment/result_set.cc src/experiment/trial_replays.cc src/experiment/annotate.cc
   DEPS imbbop::agent imbbop::io PRIVATE fmt::fmt)
 
 install(DIRECTORY include/imbbop DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
@@ -134,7 +134,7 @@ if(IMBBOP_TOOLS)
     tools/imbbop/main.cc tools/imbbop/cmd_demo.cc tools/imbbop/cmd_params.cc
     tools/imbbop/cmd_conformance.cc tools/imbbop/cmd_shot.cc
     tools/imbbop/cmd_breakaway.cc tools/imbbop/cmd_reproduce.cc tools/imbbop/python.cc
-    tools/imbbop/sim_options.cc tools/imbbop/cmd_view.cc tools/imbbop/view_trials.cc)
+    tools/imbbop/sim_options.cc tools/imbbop/cmd_view.cc)
   # the figure script, embedded so that an installed imbbop needs no source tree
   file(READ ${PROJECT_SOURCE_DIR}/scripts/figure2.py IMBBOP_FIGURE2_PY)
   file(WRITE ${PROJECT_BINARY_DIR}/generated/figure2_py.h

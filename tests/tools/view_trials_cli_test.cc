@@ -1,13 +1,11 @@
 // The striker's reasoning for the replay viewer: `imbbop breakaway --rcg DIR --annotate` (the
 // annotations beside each game log, at the log's show times) and the trials of a --trials file
-// played again (cli::TrialsForView, tools/imbbop/view_trials.cc: its frames, annotations and
-// trial object, the round-robin choice, and the errors).
-//
-// TrialsForView lives in the program, not in a library: this test compiles view_trials.cc in
-// (it needs only the experiment and io layers). Once `imbbop view` reads trials files, the
-// same can be checked through the program's page.
+// played again (experiment::TrialsForView, src/experiment/trial_replays.cc: its frames,
+// annotations and trial object, the round-robin choice, and the errors; what the page shows of
+// them: tests/browser).
 #include <gtest/gtest.h>
 
+#include <fmt/core.h>
 #include <nlohmann/json.hpp>
 #include <regex>
 #include <set>
@@ -15,8 +13,8 @@
 #include <utility>
 #include <vector>
 
-#include "../../tools/imbbop/view_trials.cc"
 #include "../test_util.h"
+#include "imbbop/experiment/trial_replays.h"
 
 namespace imbbop {
 namespace {
@@ -117,12 +115,12 @@ TEST(TrialsForView, PlaysTrialsAgainWithFramesAnnotationsAndTheirRecord) {
   for (const char* ext : {"jsonl", "csv"}) {
     const auto [path, text] =
         TrialsFile(ext, "--striker s1 'imbbop(margin=0.5,steal=4)' --goalie g1 g3 --cycles 2000");
-    ASSERT_TRUE(cli::IsTrialsFile(text)) << ext;
-    const std::vector<cli::ViewReplay> v =
-        cli::TrialsForView(path.string(), text, Params::Era1999(), {}, 12);
+    ASSERT_TRUE(experiment::IsTrialsFile(text)) << ext;
+    const std::vector<experiment::ViewReplay> v =
+        experiment::TrialsForView(path.string(), text, Params::Era1999(), {}, 12);
     ASSERT_EQ(v.size(), 12u) << ext;
     std::set<std::string> pairings;
-    for (const cli::ViewReplay& r : v) {
+    for (const experiment::ViewReplay& r : v) {
       const json& t = r.trial;
       pairings.insert(t["pairing"].get<std::string>());
       EXPECT_EQ(r.replay.title,
@@ -168,10 +166,10 @@ TEST(TrialsForView, TakesEachPairingAndCauseInTurn) {
     groups.insert({o["pairing"].get<std::string>(), o["cause"].get<std::string>()});
   }
   ASSERT_GT(groups.size(), 2u);
-  const std::vector<cli::ViewReplay> v = cli::TrialsForView(path.string(), text, Params::Era1999(),
-                                                            {}, static_cast<int>(groups.size()));
+  const std::vector<experiment::ViewReplay> v = experiment::TrialsForView(
+      path.string(), text, Params::Era1999(), {}, static_cast<int>(groups.size()));
   std::set<std::pair<std::string, std::string>> got;
-  for (const cli::ViewReplay& r : v) {
+  for (const experiment::ViewReplay& r : v) {
     got.insert({r.trial["pairing"].get<std::string>(), r.trial["cause"].get<std::string>()});
   }
   EXPECT_EQ(got, groups);
@@ -180,9 +178,9 @@ TEST(TrialsForView, TakesEachPairingAndCauseInTurn) {
 TEST(TrialsForView, OtherParametersAreAnError) {
   const auto [path, text] = TrialsFile("csv", "--striker s1 --goalie g1 --cycles 2000");
   try {
-    cli::TrialsForView(path.string(), text, Params::Rcss19(), {}, 50);
+    experiment::TrialsForView(path.string(), text, Params::Rcss19(), {}, 50);
     FAIL() << "replayed with other parameters";
-  } catch (const cli::InputError& e) {
+  } catch (const experiment::TrialsFileError& e) {
     const std::string m = e.what();
     const std::regex want(R"(^.*t\.csv:\d+: trial \d+ of s1 vs g1 does not replay as recorded )"
                           R"(\(cause \w+, \d+ cycles; replayed \w+, \d+ cycles\): view it with )"
@@ -197,8 +195,8 @@ TEST(TrialsForView, MalformedRowsNameTheirLine) {
   ASSERT_GT(lines.size(), 3u);
   const auto error = [&](const std::string& file) -> std::string {
     try {
-      cli::TrialsForView("t.jsonl", file, Params::Era1999(), {}, 5);
-    } catch (const cli::InputError& e) {
+      experiment::TrialsForView("t.jsonl", file, Params::Era1999(), {}, 5);
+    } catch (const experiment::TrialsFileError& e) {
       return e.what();
     }
     return "";
@@ -217,9 +215,9 @@ TEST(TrialsForView, MalformedRowsNameTheirLine) {
   const auto [csv_path, csv] = TrialsFile("csv", "--striker s1 --goalie g1 --cycles 1000");
   const std::vector<std::string> rows = test::Lines(csv);
   EXPECT_EQ(error(rows[0] + "\n" + rows[1] + "\n1,2,3\n").rfind("t.jsonl:3: ", 0), 0u);
-  EXPECT_FALSE(cli::IsTrialsFile("ULG6\n"));
-  EXPECT_FALSE(cli::IsTrialsFile("{\"a\": 1}\n"));
-  EXPECT_TRUE(cli::IsTrialsFile(csv));
+  EXPECT_FALSE(experiment::IsTrialsFile("ULG6\n"));
+  EXPECT_FALSE(experiment::IsTrialsFile("{\"a\": 1}\n"));
+  EXPECT_TRUE(experiment::IsTrialsFile(csv));
 }
 
 }  // namespace

@@ -22,13 +22,13 @@
 #include "commands.h"
 #include "imbbop/experiment/breakaway.h"
 #include "imbbop/experiment/result_set.h"
+#include "imbbop/experiment/trial_replays.h"
 #include "imbbop/io/escape.h"
 #include "imbbop/io/input_file.h"
 #include "imbbop/io/limits.h"
 #include "imbbop/io/rcg_read.h"
 #include "imbbop/io/replay_json.h"
 #include "sim_options.h"
-#include "view_trials.h"
 #include "viewer_assets.h"
 
 namespace imbbop::cli {
@@ -79,7 +79,7 @@ json ReadAnnotations(const std::string& path) {
 
 // Reads every input into replays; the inputs that fail go to errors (path, one-line message).
 void ReadInputs(const ViewArgs& a, const experiment::TrialSetup& setup, const Params* params,
-                std::vector<ViewReplay>& replays, json& errors) {
+                std::vector<experiment::ViewReplay>& replays, json& errors) {
   for (const std::string& path : a.files) {
     try {
       std::string text;
@@ -88,13 +88,14 @@ void ReadInputs(const ViewArgs& a, const experiment::TrialSetup& setup, const Pa
       } catch (const io::InputFileError& e) {
         throw InputError(e.what());
       }
-      if (IsTrialsFile(text)) {
+      if (experiment::IsTrialsFile(text)) {
         if (params == nullptr) throw InputError("no parameters to play trials with");
-        std::vector<ViewReplay> trials = TrialsForView(path, text, *params, setup, a.max_trials);
-        for (ViewReplay& v : trials) replays.push_back(std::move(v));
+        std::vector<experiment::ViewReplay> trials =
+            experiment::TrialsForView(path, text, *params, setup, a.max_trials);
+        for (experiment::ViewReplay& v : trials) replays.push_back(std::move(v));
         continue;
       }
-      ViewReplay v;
+      experiment::ViewReplay v;
       v.replay = io::ReadReplay(text, path);
       v.annotations = ReadAnnotations(path);
       v.trial = nullptr;
@@ -235,12 +236,12 @@ void RunView(const ViewArgs& a) {
   const SimParams sim = BuildParams(a.sim, a.sim.profiles.front());
   PrintWarnings(sim.warnings);
 
-  std::vector<ViewReplay> replays;
+  std::vector<experiment::ViewReplay> replays;
   json errors = json::array();
   ReadInputs(a, setup, &sim.params, replays, errors);
   json data = {{"format", "imbbop-view"}, {"version", 1}, {"errors", errors}};
   json& list = data["replays"] = json::array();
-  for (const ViewReplay& v : replays)
+  for (const experiment::ViewReplay& v : replays)
     list.push_back(io::ReplayToJson(v.replay, v.annotations, v.trial));
   const std::string page = Page(data);
 

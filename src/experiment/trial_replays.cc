@@ -1,8 +1,9 @@
-// Breakaway trials played again for the replay viewer (view_trials.h): a --trials file (JSON
-// Lines or CSV, as experiment/trials.cc writes it) read row by row, a round-robin choice over
-// its (pairing, cause) groups, and each chosen trial re-simulated from its seed with its frames
-// (io::ReplayRecorder) and the striker's reasoning (experiment::AnnotationBuilder) recorded.
-#include "view_trials.h"
+// Breakaway trials played again for the replay viewer (imbbop/experiment/trial_replays.h): a
+// --trials file (JSON Lines or CSV, as experiment/trials.cc writes it) read row by row, a
+// round-robin choice over its (pairing, cause) groups, and each chosen trial re-simulated from its
+// seed with its frames (io::ReplayRecorder) and the striker's reasoning (AnnotationBuilder)
+// recorded.
+#include "imbbop/experiment/trial_replays.h"
 
 #include <algorithm>
 #include <charconv>
@@ -15,14 +16,13 @@
 
 #include <fmt/core.h>
 
-#include "commands.h"
 #include "imbbop/agent/strategy.h"
 #include "imbbop/experiment/annotate.h"
 #include "imbbop/experiment/trials.h"
 #include "imbbop/io/escape.h"
 #include "imbbop/io/rcg_read.h"
 
-namespace imbbop::cli {
+namespace imbbop::experiment {
 namespace {
 
 using json = nlohmann::json;
@@ -60,7 +60,7 @@ bool Blank(std::string_view l) {
 
 std::string CsvHeader() {
   std::string h;
-  for (const std::string& c : experiment::TrialColumns()) h += (h.empty() ? "" : ",") + c;
+  for (const std::string& c : TrialColumns()) h += (h.empty() ? "" : ",") + c;
   return h;
 }
 
@@ -95,7 +95,7 @@ std::optional<std::vector<std::string>> CsvFields(std::string_view l) {
 
 // a row's failure: "PATH:LINE: what"
 [[noreturn]] void Bad(const std::string& path, int line, const std::string& what) {
-  throw InputError(fmt::format("{}:{}: {}", io::Escaped(path), line, what));
+  throw TrialsFileError(fmt::format("{}:{}: {}", io::Escaped(path), line, what));
 }
 
 template <typename T>
@@ -181,11 +181,11 @@ TrialRow ReadRow(const std::string& path, int line, bool csv, Get get) {
   t.cycles_to_steal = r.Number(get("cycles_to_steal"), "cycles_to_steal");
   // the cause must be one the study writes, and the outcome the one it refines
   bool known = false;
-  for (int k = 0; k < experiment::kCauseCount; ++k) {
-    const auto c = static_cast<experiment::Cause>(k);
-    if (experiment::CauseName(c) != t.cause) continue;
+  for (int k = 0; k < kCauseCount; ++k) {
+    const auto c = static_cast<Cause>(k);
+    if (CauseName(c) != t.cause) continue;
     known = true;
-    if (experiment::OutcomeName(experiment::OutcomeOf(c)) != t.outcome) {
+    if (OutcomeName(OutcomeOf(c)) != t.outcome) {
       Bad(path, line,
           fmt::format("outcome '{}' does not go with cause '{}'", io::Escaped(t.outcome), t.cause));
     }
@@ -196,7 +196,7 @@ TrialRow ReadRow(const std::string& path, int line, bool csv, Get get) {
 
 std::vector<TrialRow> ReadRows(const std::string& path, const std::string& text) {
   const std::vector<std::string_view> lines = SplitLines(text);
-  const std::vector<std::string>& cols = experiment::TrialColumns();
+  const std::vector<std::string>& cols = TrialColumns();
   std::vector<TrialRow> rows;
   std::size_t first = 0;
   while (first < lines.size() && Blank(lines[first])) ++first;
@@ -262,7 +262,7 @@ std::vector<std::size_t> Choose(const std::vector<TrialRow>& rows, int max) {
 }
 
 // the frames and the annotations of a trial played again
-class ViewObserver : public experiment::CycleObserver {
+class ViewObserver : public CycleObserver {
  public:
   explicit ViewObserver(io::ReplayRecorder& frames) : frames_(frames) {}
   void OnCycle(const World& world) override { frames_.Add(world); }
@@ -305,7 +305,7 @@ bool IsTrialsFile(const std::string& text) {
 }
 
 std::vector<ViewReplay> TrialsForView(const std::string& path, const std::string& text,
-                                      const Params& params, const experiment::TrialSetup& setup,
+                                      const Params& params, const TrialSetup& setup,
                                       int max_trials) {
   const std::vector<TrialRow> rows = ReadRows(path, text);
   // every row's strategies are checked, chosen or not
@@ -323,11 +323,10 @@ std::vector<ViewReplay> TrialsForView(const std::string& path, const std::string
                               fmt::format("{} #{} ({})", t.pairing, t.trial_index, t.outcome),
                               "Striker", "Goalie");
     ViewObserver framing(frames);
-    experiment::AnnotationBuilder annotations(params, striker, goalie);
-    experiment::AnnotatingObserver observer(annotations, &framing);
-    const experiment::TrialRecord rec =
-        experiment::ReplayTrial(params, striker, goalie, t.seed, 0, setup, &observer);
-    const std::string_view cause = experiment::CauseName(rec.cause);
+    AnnotationBuilder annotations(params, striker, goalie);
+    AnnotatingObserver observer(annotations, &framing);
+    const TrialRecord rec = ReplayTrial(params, striker, goalie, t.seed, 0, setup, &observer);
+    const std::string_view cause = CauseName(rec.cause);
     if (cause != t.cause || rec.cycles != t.cycles) {
       Bad(path, t.line,
           fmt::format("trial {} of {} does not replay as recorded (cause {}, {} cycles; replayed "
@@ -353,4 +352,4 @@ std::vector<ViewReplay> TrialsForView(const std::string& path, const std::string
   return out;
 }
 
-}  // namespace imbbop::cli
+}  // namespace imbbop::experiment
