@@ -207,8 +207,12 @@ TrainerCommand ParseTrainerCommand(std::string_view text) {
     }
     throw ProtocolError(fmt::format("trainer move of unknown object in '{}'", Escaped(text)));
   }
-  if (nm == "look" || nm == "eye" || nm == "ear" || nm == "start" || nm == "recover" ||
-      nm == "check_ball" || nm == "team_names" || nm == "say" || nm == "done") {
+  if (nm == "start") {
+    t.kind = TrainerCommand::Kind::kStart;
+    return t;
+  }
+  if (nm == "look" || nm == "eye" || nm == "ear" || nm == "recover" || nm == "check_ball" ||
+      nm == "team_names" || nm == "say" || nm == "done") {
     t.kind = TrainerCommand::Kind::kIgnored;
     return t;
   }

@@ -30,7 +30,7 @@ struct KnownKey {
 
 // server:: names that rcssserver 19 writes to server.conf but the simulator does not use
 // (every name in its server.conf that is not in Params::Table()), with their defaults.
-constexpr std::array<KnownKey, 133> kOtherServerNames = {{
+constexpr std::array<KnownKey, 130> kOtherServerNames = {{
     {"audio_cut_dist", "50"},
     {"auto_mode", "false"},
     {"clang_advice_win", "1"},
@@ -49,7 +49,6 @@ constexpr std::array<KnownKey, 133> kOtherServerNames = {{
     {"connect_wait", "300"},
     {"control_radius", "2"},
     {"dist_noise_rate", "0.0125"},
-    {"extra_half_time", "100"},
     {"fixed_teamname_l", "''"},
     {"fixed_teamname_r", "''"},
     {"focus_dist_noise_rate", "0.0125"},
@@ -68,7 +67,6 @@ constexpr std::array<KnownKey, 133> kOtherServerNames = {{
     {"game_log_version", "6"},
     {"game_logging", "true"},
     {"game_over_wait", "100"},
-    {"golden_goal", "false"},
     {"hear_decay", "1"},
     {"hear_inc", "1"},
     {"hear_max", "1"},
@@ -96,10 +94,6 @@ constexpr std::array<KnownKey, 133> kOtherServerNames = {{
     {"max_goal_kicks", "3"},
     {"max_monitors", "-1"},
     {"max_tackle_power", "100"},
-    {"nr_extra_halfs", "2"},
-    {"nr_normal_halfs", "2"},
-    {"offside_active_area_size", "2.5"},
-    {"offside_kick_margin", "9.15"},
     {"olcoach_port", "6002"},
     {"old_coach_hear", "false"},
     {"pen_allow_mult_kicks", "true"},
@@ -113,7 +107,6 @@ constexpr std::array<KnownKey, 133> kOtherServerNames = {{
     {"pen_ready_wait", "10"},
     {"pen_setup_wait", "70"},
     {"pen_taken_wait", "150"},
-    {"penalty_shoot_outs", "true"},
     {"player_speed_max_min", "0.75"},
     {"point_to_ban", "5"},
     {"point_to_duration", "20"},
@@ -158,7 +151,6 @@ constexpr std::array<KnownKey, 133> kOtherServerNames = {{
     {"text_log_fixed", "false"},
     {"text_log_fixed_name", "'rcssserver'"},
     {"text_logging", "true"},
-    {"use_offside", "true"},
     {"verbose", "false"},
     {"version", "'19.0.0'"},
     {"wind_ang", "0"},

@@ -358,6 +358,9 @@ void ApplyTrainer(const Params& params, World& w, const Trace& trace, const std:
     case TrainerCommand::Kind::kChangeMode:
       TrainerChangeMode(params, w, tc.mode);
       break;
+    case TrainerCommand::Kind::kStart:
+      TrainerStart(params, w);
+      break;
     case TrainerCommand::Kind::kIgnored:
       break;
   }

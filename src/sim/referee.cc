@@ -1,7 +1,7 @@
 // The referee, as rcssserver 19's referees (src/referee.cpp) run it with default settings: the
 // Referee base class's placement helpers and awards, and the dispatch of every event to the
-// sub-referees in the server's order (referee.h lists them and their files). Offside, fouls,
-// halves and penalties are a later issue; their play modes already exist.
+// sub-referees in the server's order (referee.h lists them and their files). Fouls, halves and
+// penalties are a later issue; their play modes already exist.
 #include <algorithm>
 #include <cmath>
 
@@ -64,7 +64,13 @@ bool InPenaltyArea(const Params& params, Side side, Vec2 p) {
 // Referee::clearPlayersFromBall: side's players (all for kNeutral) out of a circle around
 // the ball, at rest
 void ClearPlayersFromBall(const Params& params, World& w, Side side) {
-  const double clear = Params::kKickOffClearDistance;
+  // a back pass's indirect free kick clears to the goal area's length; the indirect kicks let
+  // the defenders stand on their goal line (fouls and illegal defence, not simulated, also)
+  const PlayMode pm = w.play_mode;
+  const bool back_pass = pm == PlayMode::kBackPassLeft || pm == PlayMode::kBackPassRight;
+  const bool indirect =
+      back_pass || pm == PlayMode::kIndirectFreeKickLeft || pm == PlayMode::kIndirectFreeKickRight;
+  const double clear = back_pass ? Params::kGoalAreaLength : Params::kKickOffClearDistance;
   const double max_x = kHalfLength + Params::kPitchMargin;
   const double max_y = kHalfWidth + Params::kPitchMargin;
   const Vec2 ball = w.ball.pos;
@@ -75,12 +81,19 @@ void ClearPlayersFromBall(const Params& params, World& w, Side side) {
     bool moved = false;
     for (Player& p : w.players) {
       if (!p.enabled || (side != Side::kNeutral && p.side != side)) continue;
+      if (indirect && std::fabs(p.pos.x) >= kHalfLength) continue;
       if (p.pos.dist(ball) > r) continue;
       Vec2 d = p.pos - ball;
       if (d == Vec2{}) d = Vec2::FromPolar(1.0, w.rng.Uniform(-kPi, kPi));
       Vec2 np = ball + d.with_length(r + 1e-5);
       if (ball_at_corner && std::fabs(np.x) > kHalfLength && std::fabs(np.y) > kHalfWidth) {
         np = ball - (np - ball);
+      }
+      if (indirect && std::fabs(np.x) > kHalfLength) {
+        // onto the goal line, along the line from the ball
+        const double tangent = (np.y - ball.y) / (np.x - ball.x);
+        np.x = np.x > 0.0 ? kHalfLength : -kHalfLength;
+        np.y = ball.y + tangent * (np.x - ball.x);
       }
       if (std::fabs(np.x) > max_x) {
         const double dy = std::fabs(r * std::sin(std::acos((max_x - std::fabs(ball.x)) / r)));
@@ -177,7 +190,8 @@ void AwardKickIn(const Params& params, World& w, Side side) {
 // Stadium::changePlayMode
 void ChangePlayMode(const Params& params, World& w, PlayMode mode) {
   w.play_mode = mode;
-  // TimeRef, BallStuckRef, OffsideRef: nothing kept here depends on the mode change yet
+  // TimeRef, BallStuckRef: nothing kept here depends on the mode change yet
+  offside_ref::PlayModeChange(params, w, mode);
   free_kick_ref::PlayModeChange(params, w, mode);
   touch_ref::PlayModeChange(params, w, mode);
   catch_ref::PlayModeChange(params, w, mode);
@@ -201,7 +215,7 @@ void PlaceBall(const Params& params, World& w, PlayMode mode, Side side, Vec2 po
 // calls a fault or re-awards a goal kick, the sub-referees after it are not told of the touch
 // (the server tells all; issue 11 checks whether a trace can see it). Kept for bit-identity.
 void RefereeBallTouched(const Params& params, World& w, int slot) {
-  // OffsideRef (issue 11: the offside mark) goes here
+  offside_ref::BallTouched(params, w, slot);
   if (!free_kick_ref::BallTouched(params, w, slot)) return;
   touch_ref::BallTouched(params, w, slot);
   catch_ref::BallTouched(params, w, slot);
@@ -210,11 +224,16 @@ void RefereeBallTouched(const Params& params, World& w, int slot) {
 // Stadium::kickTaken's referee call; the same early end as RefereeBallTouched.
 void RefereeKickTaken(const Params& params, World& w, int slot, Events*) {
   const double accel = w.ball.accel.r();
-  // OffsideRef (issue 11: the offside mark) goes here
+  offside_ref::KickTaken(params, w, slot, accel);
   if (!free_kick_ref::KickTaken(params, w, slot, accel)) return;
   touch_ref::KickTaken(params, w, slot, accel);
   catch_ref::KickTaken(params, w, slot, accel);
   // FoulRef (issue 11: tackleTaken) goes here
+}
+
+// Stadium::failedKickTaken: only OffsideRef answers it
+void RefereeFailedKickTaken(const Params& params, World& w, int slot) {
+  offside_ref::FailedKickTaken(params, w, slot);
 }
 
 // Stadium::ballCaught
@@ -230,7 +249,7 @@ void RefereeBallCaught(const Params& params, World& w, int slot, Events* events)
 
 // Stadium::step's "all referees analyse"
 void RefereeAnalyse(const Params& params, World& w, Events& ev) {
-  // TimeRef (issue 11: half time, time over) goes here, first
+  time_ref::Analyse(params, w, ev);
   ball_stuck_ref::Analyse(params, w, ev);
   offside_ref::Analyse(params, w, ev);
   free_kick_ref::Analyse(params, w, ev);

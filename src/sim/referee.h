@@ -4,9 +4,9 @@
 // §4): TimeRef, BallStuckRef, OffsideRef, FreeKickRef, TouchRef, CatchRef, FoulRef.
 //
 //   sub-referee   file                    what it decides
-//   TimeRef       (issue 11)              half time, time over
+//   TimeRef       referee_time.cc         half time, time over
 //   BallStuckRef  referee_ball_stuck.cc   a ball stuck in play becomes a drop ball
-//   OffsideRef    referee_offside.cc      players in their half before kick-off (offside: 11)
+//   OffsideRef    referee_offside.cc      offside; players in their half before kick-off
 //   FreeKickRef   referee_free_kick.cc    set-play takers, their faults, the drop-ball timer
 //   TouchRef      referee_touch.cc        the last toucher, goals, ball out of play
 //   CatchRef      referee_catch.cc        catches, catch faults, back passes
@@ -87,7 +87,11 @@ void AwardCornerKick(const Params& params, World& world, Side side);
 void AwardKickIn(const Params& params, World& world, Side side);
 
 // --- the sub-referees, in the server's order ---
-// (TimeRef: half time and time over go here, first; issue 11.)
+namespace time_ref {  // referee_time.cc
+// Half time, the extra halves and time over, by the play time (half_time, nr_normal_halfs,
+// nr_extra_halfs, golden_goal, penalty_shoot_outs).
+void Analyse(const Params& params, World& world, Events& events);
+}  // namespace time_ref
 
 namespace ball_stuck_ref {  // referee_ball_stuck.cc
 // Counts the cycles the ball stays within ball_stuck_area in play; drops it after drop_ball_time.
@@ -95,8 +99,17 @@ void Analyse(const Params& params, World& world, Events& events);
 }  // namespace ball_stuck_ref
 
 namespace offside_ref {  // referee_offside.cc
-// Keeps the players in their half before and at kick-off (offside itself: issue 11).
+// The kick-off placement; the offside stoppage (clearing, then the free kick); forgets the
+// offside players outside play_on.
 void Analyse(const Params& params, World& world, Events& events);
+// Any mode but play_on forgets the offside players.
+void PlayModeChange(const Params& params, World& world, PlayMode mode);
+// slot kicked the ball with accel (m/cycle^2): offside if slot was offside, else the new marks.
+void KickTaken(const Params& params, World& world, int slot, double accel);
+// slot's kick missed the ball: offside if slot was offside and within offside_active_area_size.
+void FailedKickTaken(const Params& params, World& world, int slot);
+// slot touched the ball (collision or catch): as a kick without push.
+void BallTouched(const Params& params, World& world, int slot);
 }  // namespace offside_ref
 
 namespace free_kick_ref {  // referee_free_kick.cc

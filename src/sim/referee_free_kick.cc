@@ -152,12 +152,16 @@ void Analyse(const Params& params, World& w, Events&) {
     return;
   }
   // a set play whose ball was moved (collision, noise) goes on as play on
-  if (pm != PlayMode::kPlayOn && pm != PlayMode::kBeforeKickOff && !IsAfterGoal(pm) &&
-      !IsStoppage(pm) && (w.ball.vel.x != 0.0 || w.ball.vel.y != 0.0)) {
+  if (pm != PlayMode::kPlayOn && pm != PlayMode::kBeforeKickOff && pm != PlayMode::kTimeOver &&
+      !IsAfterGoal(pm) && !IsStoppage(pm) && (w.ball.vel.x != 0.0 || w.ball.vel.y != 0.0)) {
     ChangePlayMode(params, w, PlayMode::kPlayOn);
   }
   PlacePlayersInField(w);
-  if (pm != PlayMode::kPlayOn && !IsStoppage(pm) && !IsGoalKick(pm)) {
+  // the kick-off side's opponents kept clear of the ball in every set play, before kick-off and
+  // in goal_l/r (where the kick-off side is the team that conceded: the scorers are held on the
+  // circle every cycle); not in the other stoppages
+  if (pm != PlayMode::kPlayOn && pm != PlayMode::kTimeOver && !IsGoalKick(pm) &&
+      (!IsStoppage(pm) || IsAfterGoal(pm))) {
     ClearPlayersFromBall(params, w, Opponent(w.kick_off_side));
   }
   if (IsFreeKickLike(pm) && r.drop_timer > -1 && --r.drop_timer <= 0) {

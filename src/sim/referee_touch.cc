@@ -25,6 +25,8 @@ bool CrossGoalLine(const Params& params, Side side, Vec2 prev, Vec2 cur) {
 // TouchRef::checkGoal
 bool CheckGoal(const Params& params, World& w, Events& ev) {
   if (IsAfterGoal(w.play_mode) || w.play_mode == PlayMode::kTimeOver) return false;
+  // an indirect free kick's ball scores only after another player touched it
+  if (w.referee.touch.indirect_mode) return false;
   if (std::fabs(w.ball.pos.x) <= kHalfLength + params.ball_size) return false;
   for (const Side conceding : {Side::kLeft, Side::kRight}) {
     const bool catcher_ok = w.ball_catcher < 0 || w.players[w.ball_catcher].side == conceding;
@@ -52,6 +54,13 @@ bool CheckGoal(const Params& params, World& w, Events& ev) {
 void RecordTouch(const Params& params, World& w, int slot, double accel) {
   TouchRefState& r = w.referee.touch;
   if (std::fabs(w.ball.pos.x) > kHalfLength + params.ball_size) return;
+  // a touch by anybody but the indirect free kick's kicker ends the indirect kick
+  if (w.play_mode == PlayMode::kPlayOn && r.last_indirect_kicker >= 0 &&
+      r.last_indirect_kicker != slot) {
+    r.last_indirect_kicker = -1;
+    r.indirect_mode = false;
+  }
+  if (r.indirect_mode) r.last_indirect_kicker = slot;
   if (r.last_touch_time == w.time) {
     if (r.last_touch_accel <= accel) {
       r.last_toucher = slot;
@@ -108,9 +117,18 @@ void Analyse(const Params& params, World& w, Events& ev) {
 }
 
 void PlayModeChange(const Params&, World& w, PlayMode mode) {
+  TouchRefState& r = w.referee.touch;
   if (mode != PlayMode::kPlayOn) {
-    w.referee.touch.last_toucher = -1;
-    w.referee.touch.last_touch_time = -1;
+    r.last_toucher = -1;
+    r.last_touch_time = -1;
+  }
+  // an indirect free kick starts the indirect mode; any other stop but a drop ball ends it
+  if (mode == PlayMode::kIndirectFreeKickLeft || mode == PlayMode::kIndirectFreeKickRight) {
+    r.last_indirect_kicker = -1;
+    r.indirect_mode = true;
+  } else if (mode != PlayMode::kPlayOn && mode != PlayMode::kDropBall) {
+    r.last_indirect_kicker = -1;
+    r.indirect_mode = false;
   }
 }
 

@@ -463,7 +463,10 @@ bool ApplyBody(const Params& params, World& w, int slot, const BodyCommand& cmd,
       const double power = Clamp(cmd.a, params.minpower, params.maxpower);
       const double dir = Clamp(cmd.b, params.minmoment, params.maxmoment);
       if (KicksIgnored(w.play_mode)) return true;
-      if (!Kickable(params, w, slot)) return true;  // a miss (offside's referee would see it)
+      if (!Kickable(params, w, slot)) {
+        detail::RefereeFailedKickTaken(params, w, slot);  // a miss: OffsideRef looks at it
+        return true;
+      }
       const Vec2 rpos = w.ball.pos - p.pos;
       const double dir_diff = rcss::KickDirDiff(rpos, p.body);
       const double dist_ball = rcss::KickDistBall(params, rpos.r());
@@ -571,6 +574,27 @@ void TrainerRecover(const Params& params, World& w) {
 
 void TrainerChangeMode(const Params& params, World& w, PlayMode mode) {
   detail::ChangePlayMode(params, w, mode);
+}
+
+// Stadium::kickOff (keepaway mode is not simulated)
+void TrainerStart(const Params& params, World& w) {
+  const int half = detail::HalfTimeCycles(params);
+  const int extra = detail::ExtraHalfTimeCycles(params);
+  const int normal = half * static_cast<int>(params.nr_normal_halfs);
+  const bool half_start = half <= 0 || (w.time <= normal && w.time % half == 0) ||
+                          (w.time > normal && extra > 0 && (w.time - normal) % extra == 0);
+  if (!half_start) return;
+  int t = w.time;
+  int len = half;
+  if (t > normal) {
+    t -= normal;
+    len = extra;
+  }
+  const Side side = (len <= 0 || (t / len) % 2 == 0) ? Side::kLeft : Side::kRight;
+  if (params.nr_normal_halfs >= 0.0 && w.time < normal) TrainerRecover(params, w);
+  detail::PlaceBall(params, w,
+                    side == Side::kLeft ? PlayMode::kKickOffLeft : PlayMode::kKickOffRight, side,
+                    {0.0, 0.0});
 }
 
 Events Step(const Params& params, World& w) {

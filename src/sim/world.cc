@@ -97,6 +97,9 @@ std::uint64_t Hash(const World& w) {
   h.I(w.referee.ball_stuck.cycles);
   h.I(w.referee.free_kick.drop_timer);
   h.I(w.referee.touch.after_goal_time);
+  h.I(w.referee.time.half_time_count);
+  h.I(w.referee.offside.n_candidates);
+  h.I(w.referee.offside.after_offside_time);
   Rng copy = w.rng;
   h.I(static_cast<std::int64_t>(copy.Next()));
   return h.h;

@@ -376,6 +376,10 @@ TEST(RcgWriterTest, MatchesRcssserversOwnLog) {
   const std::string path = TempPath("sample");
   Params params = Params::Rcss19();
   params.kick_off_wait = 10;  // the sample's server ran with kick_off_wait 10
+  // ... and one half, no extra time, no penalties (a breakaway drill's settings)
+  params.nr_normal_halfs = 1;
+  params.nr_extra_halfs = 0;
+  params.penalty_shoot_outs = 0;
   World w = MakeWorld(params, 1);
   AddPlayer(params, w, Side::kLeft, 1, false, {-0.5, 0.0}, 0.0);
   AddPlayer(params, w, Side::kRight, 1, true, {40.0, 0.0}, 0.0);

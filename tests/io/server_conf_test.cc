@@ -139,7 +139,8 @@ TEST(ServerConfTest, RealFilesKeepEveryOtherKeyAsWritten) {
     EXPECT_TRUE(found) << key;
   }
   EXPECT_EQ(p.other.size(), expected);
-  EXPECT_EQ(p.other.size(), 133u + 30u);
+  // 125 server keys imbbop does not simulate (the time and offside ones are simulated now)
+  EXPECT_EQ(p.other.size(), 125u + 30u);
   EXPECT_EQ(p.other.front(), (std::pair<std::string, std::string>{"server::version", "'19.0.0'"}));
 }
 
@@ -182,16 +183,16 @@ TEST(ServerConfTest, UnsimulatedValuesAreWarnings) {
   }
   // kept keys against rcssserver 19's defaults, in any spelling of the same value
   Params k = base;
-  ApplyOption("server::use_offside", "on", "--set", k, warnings);       // default true
+  ApplyOption("server::text_logging", "on", "--set", k, warnings);      // default true
   ApplyOption("server::port", "6000.0", "--set", k, warnings);          // default 6000
   ApplyOption("server::game_log_dir", "\"./\"", "--set", k, warnings);  // default './'
   ApplyOption("server::version", "'17.0.0'", "--set", k, warnings);     // never warned
   EXPECT_TRUE(UnsimulatedWarnings(k, base).empty()) << UnsimulatedWarnings(k, base).front();
-  ApplyOption("server::use_offside", "false", "--set", k, warnings);
+  ApplyOption("server::text_logging", "false", "--set", k, warnings);
   ApplyOption("player::pt_max", "3", "--set", k, warnings);
   EXPECT_EQ(UnsimulatedWarnings(k, base),
             (std::vector<std::string>{
-                "server::use_offside = false is not simulated (rcssserver 19's default is true); "
+                "server::text_logging = false is not simulated (rcssserver 19's default is true); "
                 "it has no effect",
                 "player::pt_max = 3 is not simulated (rcssserver 19's default is 1); it has no "
                 "effect"}));

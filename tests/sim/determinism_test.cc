@@ -32,7 +32,9 @@ constexpr int kCycles = 10000;
 // glibc 2.36's libm (sin/cos/atan2 come from libm, whose last bits may differ on another libm
 // or CPU variant: a mismatch on a new platform alone is a portability finding, not a bug in
 // the change under review).
-constexpr std::uint64_t kGoldenHash = 0x3022cc075bed18e9ULL;
+// (Changed with TimeRef: half time at cycle 3,000 and time over at 6,000 now interrupt the game;
+// the policy's trainer restarts play each time; Hash now covers TimeRef's and OffsideRef's memory.)
+constexpr std::uint64_t kGoldenHash = 0x82d651eb99ee98f4ULL;
 
 // Both teams of 11, left goalie at its goal, field players spread over their halves.
 void AddTeams(const Params& params, World& w) {

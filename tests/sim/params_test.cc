@@ -289,9 +289,11 @@ TEST(ParamsTest, UnsimulatedParametersAreParametersWithAReason) {
     EXPECT_TRUE(seen.insert(std::string(u.name)).second) << u.name << " is listed twice";
     EXPECT_EQ(UnsimulatedReason(u.name), u.reason);
   }
-  EXPECT_EQ(UnsimulatedReason("half_time"), "halves come with the full referee");
+  EXPECT_EQ(UnsimulatedReason("kick_off_wait"), "kick-offs are not forced yet");
+  EXPECT_EQ(UnsimulatedReason("half_time"), "");    // TimeRef reads it
   EXPECT_EQ(UnsimulatedReason("ball_decay"), "");   // simulated
   EXPECT_EQ(UnsimulatedReason("back_passes"), "");  // the referee's catch check reads it
+  EXPECT_EQ(UnsimulatedReason("use_offside"), "");  // OffsideRef reads it
   EXPECT_EQ(UnsimulatedReason("no_such"), "");
 }
 

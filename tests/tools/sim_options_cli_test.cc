@@ -172,24 +172,24 @@ TEST(SimOptionsCli, AnUnsimulatedParameterIsAWarningAndASimulatedOneIsNot) {
     EXPECT_EQ(quiet.rc, 0) << run << ": " << quiet.err;
     EXPECT_EQ(quiet.err, "") << run;
     // not simulated: one warning naming it, and the run goes on
-    const Result r = Imbbop(run + " --set half_time=600");
+    const Result r = Imbbop(run + " --set kick_off_wait=50");
     EXPECT_EQ(r.rc, 0) << run << ": " << r.err;
     EXPECT_EQ(r.err,
-              "imbbop: warning: server::half_time = 600 is not simulated (halves come with the "
-              "full referee); it has no effect\n")
+              "imbbop: warning: server::kick_off_wait = 50 is not simulated (kick-offs are not "
+              "forced yet); it has no effect\n")
         << run;
   }
   // the same value as the profile's is no warning; a key kept in Params::other is compared
   // with rcssserver 19's default
-  EXPECT_EQ(Imbbop("params --set half_time=300 --set use_offside=true").err, "");
-  const std::string conf = WriteConf("server::wind_force = 2\nserver::use_offside = false\n");
+  EXPECT_EQ(Imbbop("params --set half_time=300 --set text_logging=true").err, "");
+  const std::string conf = WriteConf("server::wind_force = 2\nserver::text_logging = false\n");
   const Result r = Imbbop("breakaway --striker s1 --goalie g1 --cycles 100 --conf " + conf);
   EXPECT_EQ(r.rc, 0) << r.err;
   EXPECT_EQ(Lines(r.err),
             (std::vector<std::string>{
                 "imbbop: warning: server::wind_force = 2 is not simulated (wind is not "
                 "simulated); it has no effect",
-                "imbbop: warning: server::use_offside = false is not simulated (rcssserver 19's "
+                "imbbop: warning: server::text_logging = false is not simulated (rcssserver 19's "
                 "default is true); it has no effect"}));
 }
 

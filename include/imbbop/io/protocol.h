@@ -32,7 +32,7 @@ std::vector<ClientCommand> ParsePlayerCommands(std::string_view text);
 
 // One trainer command.
 struct TrainerCommand {
-  enum class Kind { kMoveBall, kMovePlayer, kChangeMode, kIgnored };
+  enum class Kind { kMoveBall, kMovePlayer, kChangeMode, kStart, kIgnored };
   Kind kind = Kind::kIgnored;
   std::string team;       // kMovePlayer: the team name
   int unum = 0;           // kMovePlayer

@@ -81,14 +81,22 @@ enum class ParamCheck { kAny, kPositive, kNonNegative, kUnitInterval, kInteger, 
   X(visible_angle, 90.0, kPositive, "deg, normal view cone width")                             \
   X(visible_distance, 3.0, kNonNegative, "m, radius of the all-round feel")                    \
   X(simulator_step, 100.0, kPositive, "ms per cycle")                                          \
-  X(half_time, 300.0, kInteger, "s per half (half_time*10 cycles)")                            \
+  X(half_time, 300.0, kInteger, "s per half (half_time*10 cycles; <= 0: no halves)")           \
+  X(extra_half_time, 100.0, kInteger, "s per extra half (extra_half_time*10 cycles)")          \
+  X(nr_normal_halfs, 2.0, kInteger, "normal halves before time is up")                         \
+  X(nr_extra_halfs, 2.0, kInteger, "extra halves played after a draw")                         \
+  X(golden_goal, 0.0, kBool, "1: in extra time the first goal ends the game")                  \
+  X(penalty_shoot_outs, 1.0, kBool, "1: a final draw waits for penalties (not simulated)")     \
   X(drop_ball_time, 100.0, kInteger, "cycles a set play may wait, and a stuck ball may stay")  \
   X(ball_stuck_area, 3.0, kNonNegative, "m, radius the ball must leave to count as moving")    \
   X(ckick_margin, 1.0, kNonNegative, "m, corner-kick spot inset from the corner")              \
   X(kick_off_wait, 100.0, kInteger, "cycles before a kick-off is forced (unused in trials)")   \
   X(free_kick_faults, 1.0, kBool, "1: a set-play taker's second touch is a fault")             \
   X(back_passes, 1.0, kBool, "1: the back-pass rule is on (the referee's catch check)")        \
-  X(forbid_kick_off_offside, 1.0, kBool, "1: players are kept in their half at kick-off")
+  X(forbid_kick_off_offside, 1.0, kBool, "1: players are kept in their half at kick-off")      \
+  X(use_offside, 1.0, kBool, "1: the offside rule and the kick-off placement are on")          \
+  X(offside_active_area_size, 2.5, kNonNegative, "m, a missed kick this near calls offside")   \
+  X(offside_kick_margin, 9.15, kNonNegative, "m, offside players kept behind the offside spot")
 
 // A parameter of IMBBOP_SERVER_PARAMS that the simulator reads nowhere: any value has no effect.
 struct UnsimulatedParam {
@@ -107,8 +115,6 @@ inline constexpr UnsimulatedParam kUnsimulatedParams[] = {
     {"wind_rand", "wind is not simulated"},
     {"visible_angle", "no vision yet; only the game logs' view width shows it"},
     {"visible_distance", "no vision yet"},
-    {"simulator_step", "the simulator counts cycles, not milliseconds"},
-    {"half_time", "halves come with the full referee"},
     {"kick_off_wait", "kick-offs are not forced yet"},
 };
 

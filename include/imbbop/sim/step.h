@@ -48,6 +48,11 @@ void TrainerMovePlayer(const Params& params, World& world, int slot, Vec2 pos,
 void TrainerRecover(const Params& params, World& world);
 // (change_mode MODE).
 void TrainerChangeMode(const Params& params, World& world, PlayMode mode);
+// (start), rcssserver's Stadium::kickOff: on a half's first cycle (time a multiple of the
+// half's length, or any time if half_time <= 0) the kick-off of that half, left for even
+// halves and right for odd ones, after TrainerRecover if the normal time is not over;
+// otherwise nothing.
+void TrainerStart(const Params& params, World& world);
 
 // --- the cycle ---
 

@@ -59,10 +59,31 @@ struct Player {
   CommandCounts counts;
 };
 
+// TimeRef's memory: the halves called so far (rcssserver's s_half_time_count).
+struct TimeRefState {
+  int half_time_count = 0;  // half times and extra-time starts called since the game began
+};
+
 // BallStuckRef's memory: the circle the ball has not left.
 struct BallStuckRefState {
   Vec2 anchor;     // m, centre of the circle the ball has not left
   int cycles = 0;  // cycles it has stayed within ball_stuck_area of it
+};
+
+// OffsideRef's memory: the last kick or touch, the players offside at it, the offside stoppage.
+struct OffsideRefState {
+  struct Candidate {
+    int slot = -1;  // the player beyond the offside line at the kick
+    Vec2 pos;       // m, (offside line's x, the player's y) at the kick: the offside spot
+  };
+  int last_kick_time = -1;                        // cycles, time of the last kick or touch
+  int last_kick_stoppage_time = -1;               // cycles, its stoppage time
+  double last_kick_accel = 0.0;                   // m/cycle^2, the strongest kick of that cycle
+  Side last_kicker_side = Side::kNeutral;         // that kick's team; kNeutral after two in a cycle
+  std::array<Candidate, kTeamSize> candidates{};  // the first n_candidates are offside
+  int n_candidates = 0;
+  Vec2 offside_pos;            // m, the spot of the offside called
+  int after_offside_time = 0;  // cycles since the offside was called
 };
 
 // FreeKickRef's memory: the set play's taker, the drop-ball timer, the fault wait.
@@ -81,6 +102,8 @@ struct TouchRefState {
   double last_touch_accel = 0.0;  // m/cycle^2, the touch's push (0 for a collision)
   Vec2 prev_ball_pos;             // m, the ball at the previous analysis (goal-line crossing)
   int after_goal_time = 0;        // cycles since the goal
+  bool indirect_mode = false;     // an indirect free kick's ball no one else has touched yet
+  int last_indirect_kicker = -1;  // slot of the indirect free kick's kicker, -1 if none
 };
 
 // CatchRef's memory: the catch-fault / back-pass wait and the back-pass rule's kickers.
@@ -93,9 +116,11 @@ struct CatchRefState {
 };
 
 // The referee's memory between cycles: one part per rcssserver sub-referee, in the server's
-// order (src/sim/referee.cc runs them; OffsideRef, TimeRef and FoulRef add theirs here).
+// order (src/sim/referee.cc runs them; FoulRef adds its own here).
 struct RefereeState {
+  TimeRefState time;             // TimeRef (src/sim/referee_time.cc)
   BallStuckRefState ball_stuck;  // BallStuckRef (src/sim/referee_ball_stuck.cc)
+  OffsideRefState offside;       // OffsideRef (src/sim/referee_offside.cc)
   FreeKickRefState free_kick;    // FreeKickRef (src/sim/referee_free_kick.cc)
   TouchRefState touch;           // TouchRef (src/sim/referee_touch.cc)
   CatchRefState catch_;          // CatchRef (src/sim/referee_catch.cc)
