@@ -7,7 +7,6 @@
 
 #include <fmt/core.h>
 #include <nlohmann/json.hpp>
-#include <regex>
 #include <set>
 #include <string>
 #include <utility>
@@ -27,11 +26,10 @@ using test::RunImbbop;
 
 // the show times of a .rcg
 std::set<int> ShowTimes(const std::string& rcg) {
+  // (no std::regex: GCC 12 warns inside libstdc++'s regex under the sanitizers)
   std::set<int> times;
-  const std::regex show(R"(^\(show (\d+) )", std::regex::multiline);
-  for (auto it = std::sregex_iterator(rcg.begin(), rcg.end(), show); it != std::sregex_iterator();
-       ++it) {
-    times.insert(std::stoi((*it)[1].str()));
+  for (const std::string& line : test::Lines(rcg)) {
+    if (line.rfind("(show ", 0) == 0) times.insert(std::stoi(line.substr(6)));
   }
   return times;
 }
@@ -182,10 +180,14 @@ TEST(TrialsForView, OtherParametersAreAnError) {
     FAIL() << "replayed with other parameters";
   } catch (const experiment::TrialsFileError& e) {
     const std::string m = e.what();
-    const std::regex want(R"(^.*t\.csv:\d+: trial \d+ of s1 vs g1 does not replay as recorded )"
-                          R"(\(cause \w+, \d+ cycles; replayed \w+, \d+ cycles\): view it with )"
-                          R"(the --profile/--conf/--set the study ran with$)");
-    EXPECT_TRUE(std::regex_match(m, want)) << m;
+    const std::string tail =
+        " cycles): view it with the --profile/--conf/--set the study ran with";
+    EXPECT_NE(m.find("t.csv:"), std::string::npos) << m;
+    EXPECT_NE(m.find(": trial "), std::string::npos) << m;
+    EXPECT_NE(m.find(" of s1 vs g1 does not replay as recorded (cause "), std::string::npos) << m;
+    EXPECT_NE(m.find(" cycles; replayed "), std::string::npos) << m;
+    ASSERT_GE(m.size(), tail.size());
+    EXPECT_EQ(m.substr(m.size() - tail.size()), tail) << m;
   }
 }
 
