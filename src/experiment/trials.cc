@@ -48,11 +48,15 @@ json Row(const StudyConfig& c, const TrialRecord& t, int trial_index) {
     r.push_back(t.shot_speed > 0.0 ? json(t.shot_speed) : json(nullptr));
     r.push_back(t.kicks);
   } else {
-    for (int k = 0; k < 7; ++k) r.push_back(nullptr);
+    for (int k = 0; k < 8; ++k) r.push_back(nullptr);  // the eight shot columns above
   }
   const bool caught = OutcomeOf(t.cause) == Outcome::kCaught;
   r.push_back(caught ? json(t.goalie_x) : json(nullptr));
   r.push_back(caught ? json(t.goalie_y) : json(nullptr));
+  if (r.size() != TrialColumns().size()) {
+    throw std::logic_error("trial row with " + std::to_string(r.size()) + " fields for " +
+                           std::to_string(TrialColumns().size()) + " columns");
+  }
   return r;
 }
 

@@ -167,6 +167,47 @@ TEST(TrialsTest, CsvAndJsonlCarryEveryNamedColumn) {
   }
 }
 
+// Trials without a shot (the goalie took the ball first) have every shot column empty and
+// still their catch position in goalie_x/goalie_y: every row has every column, in place. (A
+// row once had one shot column too few, which put goalie_x under "kicks".)
+TEST(TrialsTest, TrialsWithoutAShotKeepEveryColumnInPlace) {
+  StudyConfig c;
+  c.params = Params::Era1999();
+  c.strikers = {S("s4")};
+  c.goalies = {G("g2")};
+  c.cycles_per_pairing = 3000;
+  c.keep_trials = true;
+  const StudyResult r = RunStudy(c);
+  const std::string jl = TrialsJsonl(c, r.trials);
+  std::istringstream jin(jl);
+  std::size_t k = 0, unshot_catches = 0;
+  for (std::string line; std::getline(jin, line); ++k) {
+    ASSERT_LT(k, r.trials.size());
+    const TrialRecord& t = r.trials[k];
+    const auto j = nlohmann::json::parse(line);
+    ASSERT_EQ(j.size(), TrialColumns().size());
+    if (t.shot) continue;
+    for (const char* col : {"decision_cycle", "decision_distance", "shot_margin",
+                            "cycles_to_steal", "model_shot_speed", "model_kicks", "shot_speed",
+                            "kicks"}) {
+      EXPECT_TRUE(j[col].is_null()) << col << " in " << line;
+    }
+    if (OutcomeOf(t.cause) == Outcome::kCaught) {
+      ++unshot_catches;
+      EXPECT_EQ(j["goalie_x"].get<double>(), t.goalie_x) << line;
+      EXPECT_EQ(j["goalie_y"].get<double>(), t.goalie_y) << line;
+    }
+  }
+  EXPECT_EQ(k, r.trials.size());
+  EXPECT_GT(unshot_catches, 0u);  // g2 runs out and takes the ball before s4's 17 m
+  std::istringstream in(TrialsCsv(c, r.trials));
+  for (std::string line; std::getline(in, line);) {
+    EXPECT_EQ(static_cast<std::size_t>(std::count(line.begin(), line.end(), ',')) + 1,
+              TrialColumns().size())
+        << line;
+  }
+}
+
 TEST(TrialsTest, ShotsTheModelRatesUnstoppableScore) {
   // shot-margin < 0 means the ideal goalie cannot stop the shot. With the noise-aware aim (the
   // strikers' default) such shots score at least 90% against each goalie on both profiles;
