@@ -70,6 +70,7 @@ imbbop_add_layer(sim
   SOURCES src/sim/params.cc src/sim/play_mode.cc src/sim/rng.cc src/sim/world.cc src/sim/step.cc
           src/sim/referee.cc src/sim/referee_ball_stuck.cc src/sim/referee_offside.cc
           src/sim/referee_free_kick.cc src/sim/referee_touch.cc src/sim/referee_catch.cc
+          src/sim/referee_foul.cc
           src/sim/referee_time.cc
   DEPS imbbop::geom)
 imbbop_add_layer(model

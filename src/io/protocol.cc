@@ -132,6 +132,22 @@ std::vector<ClientCommand> ParsePlayerCommands(std::string_view text) {
       Arity(n, 2, 2, nm);
       c.kind = ClientCommand::Kind::kBody;
       c.body = BodyCommand::Move(arg(1), arg(2));
+    } else if (nm == "tackle") {
+      // rcssserver's Player::parseCommand: (tackle POWER) or (tackle POWER FOUL), FOUL one of
+      // true, on (an intentional foul), false, off; the server only logs any other word and
+      // does not tackle
+      Arity(n, 1, 2, nm);
+      const double power = arg(1);
+      bool foul = false;
+      c.kind = ClientCommand::Kind::kBody;
+      if (n.list.size() > 2) {
+        const Node& f = n.list[2];
+        foul = !f.is_list && (f.atom == "true" || f.atom == "on");
+        if (!foul && (f.is_list || (f.atom != "false" && f.atom != "off"))) {
+          c.kind = ClientCommand::Kind::kIgnored;
+        }
+      }
+      if (c.kind == ClientCommand::Kind::kBody) c.body = BodyCommand::Tackle(power, foul);
     } else if (nm == "turn_neck") {
       Arity(n, 1, 1, nm);
       c.kind = ClientCommand::Kind::kTurnNeck;
@@ -139,8 +155,8 @@ std::vector<ClientCommand> ParsePlayerCommands(std::string_view text) {
     } else if (nm == "say" || nm == "change_view" || nm == "done" || nm == "bye" ||
                nm == "sense_body" || nm == "score" || nm == "ear" || nm == "synch_see" ||
                nm == "pointto" || nm == "attentionto" || nm == "change_focus" || nm == "clang" ||
-               nm == "compression" || nm == "tackle") {
-      // no effect in this simulator (tackle: a later issue)
+               nm == "compression") {
+      // no effect in this simulator
       c.kind = ClientCommand::Kind::kIgnored;
     } else {
       throw ProtocolError(fmt::format("unknown player command '{}'", Escaped(nm)));

@@ -30,7 +30,7 @@ struct KnownKey {
 
 // server:: names that rcssserver 19 writes to server.conf but the simulator does not use
 // (every name in its server.conf that is not in Params::Table()), with their defaults.
-constexpr std::array<KnownKey, 130> kOtherServerNames = {{
+constexpr std::array<KnownKey, 117> kOtherServerNames = {{
     {"audio_cut_dist", "50"},
     {"auto_mode", "false"},
     {"clang_advice_win", "1"},
@@ -52,9 +52,6 @@ constexpr std::array<KnownKey, 130> kOtherServerNames = {{
     {"fixed_teamname_l", "''"},
     {"fixed_teamname_r", "''"},
     {"focus_dist_noise_rate", "0.0125"},
-    {"foul_cycles", "5"},
-    {"foul_detect_probability", "0.5"},
-    {"foul_exponent", "10"},
     {"freeform_send_period", "20"},
     {"freeform_wait_period", "600"},
     {"fullstate_l", "false"},
@@ -90,10 +87,8 @@ constexpr std::array<KnownKey, 130> kOtherServerNames = {{
     {"landmark_file", "'~/.rcssserver-landmark.xml'"},
     {"log_date_format", "'%Y%m%d%H%M%S-'"},
     {"log_times", "false"},
-    {"max_back_tackle_power", "0"},
     {"max_goal_kicks", "3"},
     {"max_monitors", "-1"},
-    {"max_tackle_power", "100"},
     {"olcoach_port", "6002"},
     {"old_coach_hear", "false"},
     {"pen_allow_mult_kicks", "true"},
@@ -119,7 +114,6 @@ constexpr std::array<KnownKey, 130> kOtherServerNames = {{
     {"quantize_step_l", "0.01"},
     {"record_messages", "false"},
     {"recv_step", "10"},
-    {"red_card_probability", "0"},
     {"say_coach_cnt_max", "128"},
     {"say_coach_msg_size", "128"},
     {"say_msg_size", "10"},
@@ -135,13 +129,6 @@ constexpr std::array<KnownKey, 130> kOtherServerNames = {{
     {"synch_mode", "false"},
     {"synch_offset", "60"},
     {"synch_see_offset", "0"},
-    {"tackle_back_dist", "0"},
-    {"tackle_cycles", "10"},
-    {"tackle_dist", "2"},
-    {"tackle_exponent", "6"},
-    {"tackle_power_rate", "0.027"},
-    {"tackle_rand_factor", "2"},
-    {"tackle_width", "1.25"},
     {"team_actuator_noise", "false"},
     {"team_l_start", "''"},
     {"team_r_start", "''"},

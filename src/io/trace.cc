@@ -461,29 +461,87 @@ std::string Key(const Trace& tr, int slot) {
 
 }  // namespace
 
+namespace {
+
+// applies one cycle's trainer and player commands, then steps; whether a tackle was sent
+bool RunCycle(const Params& params, World& w, const Trace& trace, const TraceCycle& c,
+              const ForcedDraws* forced) {
+  bool tackle = false;
+  try {
+    for (const std::string& t : c.trainer) ApplyTrainer(params, w, trace, t);
+    for (const auto& [slot, datagrams] : c.commands) {
+      for (const std::string& d : datagrams) {
+        for (const ClientCommand& cc : ParsePlayerCommands(d)) {
+          if (cc.kind == ClientCommand::Kind::kBody) {
+            tackle = tackle || cc.body.kind == BodyCommand::Kind::kTackle;
+            ApplyBody(params, w, slot, cc.body, nullptr, forced);
+          } else if (cc.kind == ClientCommand::Kind::kTurnNeck) {
+            ApplyTurnNeck(params, w, slot, cc.neck_moment);
+          }
+        }
+      }
+    }
+  } catch (const ProtocolError& e) {
+    throw TraceError(fmt::format("{}:{}: {}", trace.path, c.line, e.what()));
+  }
+  Step(params, w);
+  return tackle;
+}
+
+// How far w is from the record e: mode, score, time and who is on the pitch count 1e6 each,
+// then the worst error over the ball and the players in units of the print tolerance.
+double Distance(const World& w, const TraceState& e) {
+  double d = 0.0;
+  if (w.play_mode != e.pmode) d += 1e6;
+  if (w.score != e.score) d += 1e6;
+  if (w.time != e.t) d += 1e6;
+  double worst = 0.0;
+  auto err = [&](double ours, double printed) {
+    worst = std::max(worst, std::fabs(ours - printed) / PrintTolerance(printed));
+  };
+  err(w.ball.pos.x, e.ball_pos.x);
+  err(w.ball.pos.y, e.ball_pos.y);
+  err(w.ball.vel.x, e.ball_vel.x);
+  err(w.ball.vel.y, e.ball_vel.y);
+  for (const TracePlayer& tp : e.players) {
+    const Player& p = w.players[tp.slot];
+    if (!p.enabled) d += 1e6;
+    err(p.pos.x, tp.pos.x);
+    err(p.pos.y, tp.pos.y);
+    err(p.vel.x, tp.vel.x);
+    err(p.vel.y, tp.vel.y);
+  }
+  return d + std::min(worst, 1e5);
+}
+
+}  // namespace
+
 ConformanceResult ReplayTrace(const Trace& trace, std::vector<std::string>* log) {
   const Params params = TraceParams(trace);
   World w = TraceInitialWorld(params, trace);
   ConformanceResult r;
   r.scenario = trace.scenario;
   for (const TraceCycle& c : trace.cycles) {
-    try {
-      for (const std::string& t : c.trainer) ApplyTrainer(params, w, trace, t);
-      for (const auto& [slot, datagrams] : c.commands) {
-        for (const std::string& d : datagrams) {
-          for (const ClientCommand& cc : ParsePlayerCommands(d)) {
-            if (cc.kind == ClientCommand::Kind::kBody) {
-              ApplyBody(params, w, slot, cc.body);
-            } else if (cc.kind == ClientCommand::Kind::kTurnNeck) {
-              ApplyTurnNeck(params, w, slot, cc.neck_moment);
-            }
-          }
+    const World before = w;
+    if (RunCycle(params, w, trace, c, nullptr)) {
+      // a tackle's success and the referee's foul and card draws are random in the server even
+      // with noise off: the outcome is the one that gives the recorded state (the first of
+      // equals, success and detection first)
+      double best = std::numeric_limits<double>::infinity();
+      World best_world = w;
+      for (int bits = 0; bits < 8; ++bits) {
+        const ForcedDraws forced{(bits & 1) == 0 ? 1 : 0, (bits & 2) == 0 ? 1 : 0,
+                                 (bits & 4) == 0 ? 1 : 0};
+        World trial = before;
+        RunCycle(params, trial, trace, c, &forced);
+        const double d = Distance(trial, c.expected);
+        if (d < best) {
+          best = d;
+          best_world = trial;
         }
       }
-    } catch (const ProtocolError& e) {
-      throw TraceError(fmt::format("{}:{}: {}", trace.path, c.line, e.what()));
+      w = best_world;
     }
-    Step(params, w);
     ++r.steps;
 
     // compare with what the server printed
@@ -491,6 +549,16 @@ ConformanceResult ReplayTrace(const Trace& trace, std::vector<std::string>* log)
     const bool mode_ok = w.play_mode == e.pmode;
     const bool score_ok = w.score == e.score;
     const bool time_ok = w.time == e.t;
+    bool on_ok = true;  // every client the record shows is on the pitch, and only those
+    for (const TraceClient& tc : trace.clients) {
+      const bool shown = std::any_of(e.players.begin(), e.players.end(),
+                                     [&](const TracePlayer& tp) { return tp.slot == tc.slot; });
+      if (shown != w.players[tc.slot].enabled) on_ok = false;
+    }
+    if (!on_ok && r.mode_mismatches++ == 0) {
+      r.first_mode_mismatch = c.step;
+      r.mode_detail = "the players on the pitch differ (a red card?)";
+    }
     if (!(mode_ok && score_ok && time_ok)) {
       if (r.mode_mismatches++ == 0) {
         r.first_mode_mismatch = c.step;

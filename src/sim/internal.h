@@ -34,6 +34,12 @@ void RefereeKickTaken(const Params& params, World& world, int slot, Events* even
 // slot's kick found no kickable ball (Stadium::failedKickTaken).
 void RefereeFailedKickTaken(const Params& params, World& world, int slot);
 void RefereeBallCaught(const Params& params, World& world, int slot, Events* events);
+// slot's tackle pushed the ball with accel (m/cycle^2); foul: an intentional foul
+// (Stadium::tackleTaken). forced decides FoulRef's draws (may be nullptr).
+void RefereeTackleTaken(const Params& params, World& world, int slot, double accel, bool foul,
+                        const ForcedDraws* forced);
+// A draw with probability p, unless forced (>= 0) and 0 < p < 1 (ForcedDraws).
+bool Draw(Rng& rng, double p, int forced);
 // After the objects moved in a step.
 void RefereeAnalyse(const Params& params, World& world, Events& events);
 

@@ -33,6 +33,10 @@ constexpr std::array<std::string_view, static_cast<int>(PlayMode::kCount)> kName
     "catch_fault_r",
     "indirect_free_kick_l",
     "indirect_free_kick_r",
+    "foul_charge_l",
+    "foul_charge_r",
+    "foul_push_l",
+    "foul_push_r",
 };
 
 }  // namespace
@@ -63,6 +67,10 @@ bool IsStoppage(PlayMode mode) {
     case PlayMode::kFreeKickFaultRight:
     case PlayMode::kCatchFaultLeft:
     case PlayMode::kCatchFaultRight:
+    case PlayMode::kFoulChargeLeft:
+    case PlayMode::kFoulChargeRight:
+    case PlayMode::kFoulPushLeft:
+    case PlayMode::kFoulPushRight:
       return true;
     default:
       return false;

@@ -1,7 +1,7 @@
 // The referee, as rcssserver 19's referees (src/referee.cpp) run it with default settings: the
 // Referee base class's placement helpers and awards, and the dispatch of every event to the
-// sub-referees in the server's order (referee.h lists them and their files). Fouls, halves and
-// penalties are a later issue; their play modes already exist.
+// sub-referees in the server's order (referee.h lists them and their files). Penalties are a
+// later issue.
 #include <algorithm>
 #include <cmath>
 
@@ -64,13 +64,18 @@ bool InPenaltyArea(const Params& params, Side side, Vec2 p) {
 // Referee::clearPlayersFromBall: side's players (all for kNeutral) out of a circle around
 // the ball, at rest
 void ClearPlayersFromBall(const Params& params, World& w, Side side) {
-  // a back pass's indirect free kick clears to the goal area's length; the indirect kicks let
-  // the defenders stand on their goal line (fouls and illegal defence, not simulated, also)
+  // a back pass's indirect free kick, and a foul in the fouling side's penalty area, clear to
+  // the goal area's length; the indirect kicks and the fouls let the defenders stand on their
+  // goal line (illegal defence, not simulated, also)
   const PlayMode pm = w.play_mode;
   const bool back_pass = pm == PlayMode::kBackPassLeft || pm == PlayMode::kBackPassRight;
-  const bool indirect =
-      back_pass || pm == PlayMode::kIndirectFreeKickLeft || pm == PlayMode::kIndirectFreeKickRight;
-  const double clear = back_pass ? Params::kGoalAreaLength : Params::kKickOffClearDistance;
+  const bool foul_l = pm == PlayMode::kFoulChargeLeft || pm == PlayMode::kFoulPushLeft;
+  const bool foul_r = pm == PlayMode::kFoulChargeRight || pm == PlayMode::kFoulPushRight;
+  const bool indirect = back_pass || foul_l || foul_r || pm == PlayMode::kIndirectFreeKickLeft ||
+                        pm == PlayMode::kIndirectFreeKickRight;
+  const bool near_goal = back_pass || (foul_l && InPenaltyArea(params, Side::kLeft, w.ball.pos)) ||
+                         (foul_r && InPenaltyArea(params, Side::kRight, w.ball.pos));
+  const double clear = near_goal ? Params::kGoalAreaLength : Params::kKickOffClearDistance;
   const double max_x = kHalfLength + Params::kPitchMargin;
   const double max_y = kHalfWidth + Params::kPitchMargin;
   const Vec2 ball = w.ball.pos;
@@ -195,7 +200,7 @@ void ChangePlayMode(const Params& params, World& w, PlayMode mode) {
   free_kick_ref::PlayModeChange(params, w, mode);
   touch_ref::PlayModeChange(params, w, mode);
   catch_ref::PlayModeChange(params, w, mode);
-  // FoulRef (issue 11) goes here
+  foul_ref::PlayModeChange(params, w, mode);
   // who takes the next set play
   const Side taker = SetPlaySide(mode);
   if (taker != Side::kNeutral) w.kick_off_side = taker;
@@ -228,7 +233,23 @@ void RefereeKickTaken(const Params& params, World& w, int slot, Events*) {
   if (!free_kick_ref::KickTaken(params, w, slot, accel)) return;
   touch_ref::KickTaken(params, w, slot, accel);
   catch_ref::KickTaken(params, w, slot, accel);
-  // FoulRef (issue 11: tackleTaken) goes here
+  // FoulRef: a kick is no foul
+}
+
+// Stadium::tackleTaken's referee call: every sub-referee but FoulRef answers it as a kick; all
+// are told, as in the server (no early end: nothing older depends on it)
+void RefereeTackleTaken(const Params& params, World& w, int slot, double accel, bool foul,
+                        const ForcedDraws* forced) {
+  offside_ref::KickTaken(params, w, slot, accel);
+  free_kick_ref::KickTaken(params, w, slot, accel);
+  touch_ref::KickTaken(params, w, slot, accel);
+  catch_ref::KickTaken(params, w, slot, accel);
+  foul_ref::TackleTaken(params, w, slot, foul, forced);
+}
+
+bool Draw(Rng& rng, double p, int forced) {
+  if (forced >= 0 && p > 0.0 && p < 1.0) return forced != 0;
+  return rng.Bernoulli(p);
 }
 
 // Stadium::failedKickTaken: only OffsideRef answers it
@@ -255,7 +276,7 @@ void RefereeAnalyse(const Params& params, World& w, Events& ev) {
   free_kick_ref::Analyse(params, w, ev);
   touch_ref::Analyse(params, w, ev);
   catch_ref::Analyse(params, w, ev);
-  // FoulRef (issue 11: the foul's stoppage and free kick) goes here
+  foul_ref::Analyse(params, w, ev);
   ev.mode_after = w.play_mode;
 }
 

@@ -10,7 +10,7 @@
 //   FreeKickRef   referee_free_kick.cc    set-play takers, their faults, the drop-ball timer
 //   TouchRef      referee_touch.cc        the last toucher, goals, ball out of play
 //   CatchRef      referee_catch.cc        catches, catch faults, back passes
-//   FoulRef       (issue 11)              tackles, fouls, cards
+//   FoulRef       referee_foul.cc         fouls in tackles, cards, the foul's stoppage
 //
 // A new sub-referee, say TimeRef, plugs in with
 //   1. its memory: `struct TimeRefState {...};` in world.h, and a `TimeRefState time;` member of
@@ -148,6 +148,16 @@ void BallTouched(const Params& params, World& world, int slot);
 void BallCaught(const Params& params, World& world, int slot);
 }  // namespace catch_ref
 
-// (FoulRef: tackles, fouls and cards go here, last; issue 11.)
+namespace foul_ref {  // referee_foul.cc
+// The foul's stoppage: the fouling side cleared from the ball in its last 5 cycles, then the
+// (indirect, in the fouling side's penalty area) free kick.
+void Analyse(const Params& params, World& world, Events& events);
+// A foul stoppage starts its wait.
+void PlayModeChange(const Params& params, World& world, PlayMode mode);
+// slot's tackle took the ball (foul: intentional): the opponents it fouled, the foul called,
+// cards (Referee::checkFoul, FoulRef::tackleTaken). forced decides the draws (may be nullptr).
+void TackleTaken(const Params& params, World& world, int slot, bool foul,
+                 const ForcedDraws* forced);
+}  // namespace foul_ref
 
 }  // namespace imbbop::detail

@@ -426,7 +426,92 @@ bool ApplyTurnNeck(const Params& params, World& w, int slot, double moment) {
   return true;
 }
 
-bool ApplyBody(const Params& params, World& w, int slot, const BodyCommand& cmd, Events* events) {
+namespace {
+
+// Player::tackle's modes in which a successful tackle does not touch the ball
+bool TackleIgnored(PlayMode m) {
+  switch (m) {
+    case PlayMode::kBeforeKickOff:
+    case PlayMode::kAfterGoalLeft:
+    case PlayMode::kAfterGoalRight:
+    case PlayMode::kOffsideLeft:
+    case PlayMode::kOffsideRight:
+    case PlayMode::kFoulChargeLeft:
+    case PlayMode::kFoulChargeRight:
+    case PlayMode::kFoulPushLeft:
+    case PlayMode::kFoulPushRight:
+    case PlayMode::kBackPassLeft:
+    case PlayMode::kBackPassRight:
+    case PlayMode::kFreeKickFaultLeft:
+    case PlayMode::kFreeKickFaultRight:
+    case PlayMode::kTimeOver:
+      return true;
+    default:  // catch_fault_l/r included, as in the server
+      return false;
+  }
+}
+
+// Player::tackle (protocol >= 12): the command is taken whatever happens and bans the body
+// commands for tackle_cycles; the ball, if within the tackle area, is taken with the
+// probability 1 - ((x / tackle_dist)^e + (|y| / tackle_width)^e) in the body's frame
+void Tackle(const Params& params, World& w, int slot, const BodyCommand& cmd,
+            const ForcedDraws* forced) {
+  Player& p = w.players[slot];
+  p.command_done = true;
+  p.tackle_cycles = static_cast<int>(params.tackle_cycles);
+  ++p.counts.tackle;
+  bool foul = cmd.b != 0.0;
+  const Vec2 rel = (w.ball.pos - p.pos).rotated(-Deg2Rad(p.body));
+  const double dist = rel.x > 0.0 ? params.tackle_dist : params.tackle_back_dist;
+  if (std::fabs(dist) <= 1.0e-5) return;  // no tackle area on this side: no referee call
+  double exponent = params.tackle_exponent;
+  if (foul) {
+    // an intentional foul only if an opponent can kick the ball; then foul_exponent
+    foul = false;
+    for (int i = 0; i < kMaxPlayers; ++i) {
+      const Player& o = w.players[i];
+      if (o.enabled && o.side != p.side && Kickable(params, w, i)) {
+        foul = true;
+        exponent = params.foul_exponent;
+        break;
+      }
+    }
+  }
+  const double prob = std::pow(std::fabs(rel.x) / dist, exponent) +
+                      std::pow(std::fabs(rel.y) / params.tackle_width, exponent);
+  if (prob >= 1.0 || !detail::Draw(w.rng, 1.0 - prob, forced != nullptr ? forced->tackle : -1)) {
+    detail::RefereeFailedKickTaken(params, w, slot);  // Stadium::failedTackleTaken
+    return;
+  }
+  if (TackleIgnored(w.play_mode)) return;
+  if (foul) p.tackle_cycles = 0;  // an intentional foul's tackler is not held
+  const double angle = Deg2Rad(Clamp(cmd.a, params.minmoment, params.maxmoment));
+  double eff =
+      (params.max_back_tackle_power +
+       (params.max_tackle_power - params.max_back_tackle_power) * (1.0 - std::fabs(angle) / kPi)) *
+      params.tackle_power_rate;
+  eff *= 1.0 - 0.5 * (std::fabs(rel.th()) / kPi);
+  Vec2 accel = Vec2::FromPolar(eff, angle + Deg2Rad(p.body));
+  if (params.kick_rand > 0.0) {
+    const double pos_rate = 0.5 + 0.5 * (1.0 - prob);
+    const double speed_rate =
+        0.5 + 0.5 * (w.ball.vel.r() / (params.ball_speed_max * params.ball_decay));
+    const double max_rand = params.kick_rand * params.tackle_rand_factor * (pos_rate + speed_rate);
+    const double len = w.rng.Uniform(0.0, max_rand);
+    Vec2 noise_dir;
+    w.rng.UnitVector(noise_dir.x, noise_dir.y);
+    accel += noise_dir * len;
+  }
+  // Stadium::tackleTaken
+  w.ball_catcher = -1;
+  w.ball.accel += accel;
+  detail::RefereeTackleTaken(params, w, slot, accel.r(), foul, forced);
+}
+
+}  // namespace
+
+bool ApplyBody(const Params& params, World& w, int slot, const BodyCommand& cmd, Events* events,
+               const ForcedDraws* forced) {
   Player& p = w.players[slot];
   if (!p.enabled || p.command_done || cmd.kind == BodyCommand::Kind::kNone) return false;
   switch (cmd.kind) {
@@ -441,6 +526,7 @@ bool ApplyBody(const Params& params, World& w, int slot, const BodyCommand& cmd,
       }
       p.dash_dir = dir;
       p.dash_pending = true;
+      p.dash_cycles = 1;
       ++p.counts.dash;
       p.command_done = true;
       return true;
@@ -543,6 +629,9 @@ bool ApplyBody(const Params& params, World& w, int slot, const BodyCommand& cmd,
       ++p.counts.move;
       return true;
     }
+    case BodyCommand::Kind::kTackle:
+      Tackle(params, w, slot, cmd, forced);
+      return true;
   }
   return false;
 }
@@ -612,7 +701,11 @@ Events Step(const Params& params, World& w) {
     ApplyPendingDash(params, w.rng, p);
     p.kicked = p.kick_issued;
     p.kick_issued = false;
-    p.command_done = false;
+    // Player::resetCommandFlags: a tackle's or a foul's ban outlasts the cycle
+    if (p.dash_cycles >= 0) --p.dash_cycles;
+    if (p.tackle_cycles > 0) --p.tackle_cycles;
+    if (p.foul_cycles > 0) --p.foul_cycles;
+    p.command_done = p.tackle_cycles > 0 || p.foul_cycles > 0;
     p.turn_neck_done = false;
     p.collided_ball = p.collided_player = p.collided_post = false;
   }

@@ -91,6 +91,13 @@ std::uint64_t Hash(const World& w) {
     h.D(p.capacity);
     h.I(p.catch_ban);
     h.I(p.goalie_moves);
+    // tackles and fouls, only once they happened (a game without them hashes as before)
+    if (p.tackle_cycles != 0 || p.foul_cycles != 0 || p.yellow_card || p.counts.tackle != 0) {
+      h.I(p.tackle_cycles);
+      h.I(p.foul_cycles);
+      h.I(p.yellow_card);
+      h.I(p.counts.tackle);
+    }
   }
   h.I(w.ball_catcher);
   h.I(w.referee.touch.last_toucher);
@@ -100,6 +107,7 @@ std::uint64_t Hash(const World& w) {
   h.I(w.referee.time.half_time_count);
   h.I(w.referee.offside.n_candidates);
   h.I(w.referee.offside.after_offside_time);
+  if (w.referee.foul.after_foul_time != 0) h.I(w.referee.foul.after_foul_time);
   Rng copy = w.rng;
   h.I(static_cast<std::int64_t>(copy.Next()));
   return h.h;

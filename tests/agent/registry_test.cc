@@ -52,6 +52,9 @@ std::string Illegal(const Params& p, const World& w, int slot, const PlayerComma
     case K::kMove:
       if (w.play_mode == PlayMode::kPlayOn) return "move during play on";
       break;
+    case K::kTackle:
+      if (!in(b.a, p.minmoment, p.maxmoment)) return "tackle dir " + std::to_string(b.a);
+      break;
   }
   if (cmd.turn_neck && !in(cmd.neck_moment, p.minneckmoment, p.maxneckmoment)) {
     return "turn_neck moment " + std::to_string(cmd.neck_moment);

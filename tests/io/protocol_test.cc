@@ -37,6 +37,33 @@ TEST(ProtocolTest, RejectsMalformedAndUnknownCommands) {
   }
 }
 
+TEST(ProtocolTest, ParsesTackleWithAndWithoutTheFoulFlag) {
+  // Player::parseCommand: (tackle POWER) and (tackle POWER true|on|false|off)
+  auto c = ParsePlayerCommands("(tackle 45)");
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_EQ(c[0].kind, ClientCommand::Kind::kBody);
+  EXPECT_EQ(c[0].body.kind, BodyCommand::Kind::kTackle);
+  EXPECT_EQ(c[0].body.a, 45.0);
+  EXPECT_EQ(c[0].body.b, 0.0);
+  for (const char* on : {"(tackle 0 on)", "(tackle 0 true)"}) {
+    c = ParsePlayerCommands(on);
+    EXPECT_EQ(c[0].body.kind, BodyCommand::Kind::kTackle) << on;
+    EXPECT_EQ(c[0].body.b, 1.0) << on;
+  }
+  for (const char* off : {"(tackle -90 off)", "(tackle -90 false)"}) {
+    c = ParsePlayerCommands(off);
+    EXPECT_EQ(c[0].body.kind, BodyCommand::Kind::kTackle) << off;
+    EXPECT_EQ(c[0].body.a, -90.0) << off;
+    EXPECT_EQ(c[0].body.b, 0.0) << off;
+  }
+  // another word: the server only logs an error and does not tackle
+  c = ParsePlayerCommands("(tackle 0 maybe)");
+  EXPECT_EQ(c[0].kind, ClientCommand::Kind::kIgnored);
+  for (const char* bad : {"(tackle)", "(tackle on)", "(tackle 0 on 1)"}) {
+    EXPECT_THROW(ParsePlayerCommands(bad), ProtocolError) << bad;
+  }
+}
+
 TEST(ProtocolTest, TrainerMoveForms) {
   auto t = ParseTrainerCommand("(move (ball) 1 2)");
   EXPECT_EQ(t.kind, TrainerCommand::Kind::kMoveBall);

@@ -139,8 +139,8 @@ TEST(ServerConfTest, RealFilesKeepEveryOtherKeyAsWritten) {
     EXPECT_TRUE(found) << key;
   }
   EXPECT_EQ(p.other.size(), expected);
-  // 125 server keys imbbop does not simulate (the time and offside ones are simulated now)
-  EXPECT_EQ(p.other.size(), 125u + 30u);
+  // 112 server keys imbbop does not simulate (the time, offside and tackle ones are simulated)
+  EXPECT_EQ(p.other.size(), 112u + 30u);
   EXPECT_EQ(p.other.front(), (std::pair<std::string, std::string>{"server::version", "'19.0.0'"}));
 }
 
@@ -155,7 +155,7 @@ TEST(ServerConfTest, RealFilesHaveNoEffectlessValues) {
     std::vector<std::string> warnings;
     ApplyConfFile(kServerConf, p, warnings);
     ApplyConfFile(kPlayerConf, p, warnings);
-    ASSERT_GT(p.other.size(), 150u);
+    ASSERT_GT(p.other.size(), 140u);
     const std::vector<std::string> w = UnsimulatedWarnings(p, base);
     EXPECT_TRUE(w.empty()) << base.profile << ": " << w.front();
   }

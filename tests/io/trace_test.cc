@@ -67,6 +67,31 @@ TEST(TraceTest, ACorruptedTraceFails) {
   fs::remove(path);
 }
 
+TEST(TraceTest, TheReplayTakesATacklesOutcomeFromTheTrace) {
+  // w2_tackle_free_ball's first cycle: l1 tackles the ball 0.5 m ahead and the server's draw
+  // took it (failure probability 2.4e-4); the same record rewritten as a failed tackle (the
+  // ball left at rest) replays as a failure, so neither outcome is the generator's
+  std::ifstream in(kData + "/traces/w2_tackle_free_ball.jsonl");
+  std::string header, initial, first;
+  ASSERT_TRUE(std::getline(in, header) && std::getline(in, initial) && std::getline(in, first));
+  const std::string taken = TempFile("tackle_taken.jsonl", header + "\n" + initial + "\n" + first);
+  EXPECT_TRUE(ReplayTrace(LoadTrace(taken)).passed());
+  nlohmann::json c = nlohmann::json::parse(first);
+  ASSERT_EQ(c["commands"]["l1"][0], "(tackle 0)");
+  c["ball"] = {0.5, 0.0, 0.0, 0.0};
+  const std::string missed =
+      TempFile("tackle_missed.jsonl", header + "\n" + initial + "\n" + c.dump());
+  EXPECT_TRUE(ReplayTrace(LoadTrace(missed)).passed());
+  // and a record no outcome explains still fails
+  c["ball"] = {1.0, 0.0, 0.0, 0.0};
+  const std::string neither =
+      TempFile("tackle_neither.jsonl", header + "\n" + initial + "\n" + c.dump());
+  EXPECT_FALSE(ReplayTrace(LoadTrace(neither)).passed());
+  fs::remove(taken);
+  fs::remove(missed);
+  fs::remove(neither);
+}
+
 TEST(TraceTest, PrintTolerance) {
   EXPECT_DOUBLE_EQ(PrintTolerance(2.57675), std::max(0.5e-5 * (1 + 1e-6), 1e-6));
   EXPECT_NEAR(PrintTolerance(124415.0), 0.5, 1e-5);

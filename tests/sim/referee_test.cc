@@ -638,5 +638,140 @@ TEST(RefereeTimeTest, TheTrainersStartActsOnlyOnAHalfsFirstCycle) {
   EXPECT_EQ(w.kick_off_side, Side::kLeft);
 }
 
+// --- FoulRef (docs/rcssserver-rules.md §4.10) ---
+
+constexpr int kR1 = SlotOf(Side::kRight, 1);
+
+// l1 at (-1, 0) facing the ball at (0, 0); r1 between them with the ball kickable, facing the
+// ball's way, having dashed last cycle: a tackle by l1 fouls r1
+World FoulSituation(const Params& p) {
+  World w = InMode(p, PlayMode::kPlayOn, {0.0, 0.0});
+  AddPlayer(p, w, Side::kLeft, 1, false, {-1.0, 0.0}, 0.0);
+  AddPlayer(p, w, Side::kRight, 1, false, {-0.3, 0.4}, 0.0);
+  EXPECT_TRUE(ApplyBody(p, w, kR1, BodyCommand::Dash(1.0)));
+  Step(p, w);
+  const Vec2 still{};
+  const double body = 0.0;
+  TrainerMovePlayer(p, w, kR1, {-0.3, 0.4}, &body, &still);
+  TrainerMoveBall(w, {0.0, 0.0});
+  return w;
+}
+
+constexpr ForcedDraws kTackle{1, -1, -1};
+
+TEST(RefereeFoulTest, ASeenTackleFoulStopsPlayAtTheTacklerThenAFreeKick) {
+  Params p = NoNoise();
+  p.foul_detect_probability = 1.0;
+  World w = FoulSituation(p);
+  ASSERT_TRUE(ApplyBody(p, w, kL1, BodyCommand::Tackle(0.0), nullptr, &kTackle));
+  EXPECT_EQ(w.play_mode, PlayMode::kFoulChargeLeft);
+  EXPECT_EQ(w.ball.pos, (Vec2{-1.0, 0.0}));  // the tackler's place, the ball at rest
+  EXPECT_EQ(w.ball.accel, Vec2{});
+  EXPECT_EQ(w.players[kL1].foul_count, 1);
+  EXPECT_FALSE(w.players[kL1].yellow_card);    // an accidental foul (red draw at 0)
+  EXPECT_EQ(w.players[kR1].foul_cycles, 0);    // only intentional fouls freeze
+  EXPECT_GT(w.players[kL1].tackle_cycles, 0);  // the tackler is held as after any tackle
+  for (int k = 0; k < 30; ++k) {
+    Step(p, w);
+    ASSERT_EQ(w.play_mode, PlayMode::kFoulChargeLeft) << k;
+  }
+  EXPECT_EQ(w.referee.foul.after_foul_time, 30);
+  // the fouling side was cleared from the ball in the last cycles
+  EXPECT_GT(w.players[kL1].pos.dist(w.ball.pos), kClearRadius);
+  Step(p, w);
+  EXPECT_EQ(w.play_mode, PlayMode::kFreeKickRight);
+}
+
+TEST(RefereeFoulTest, NoFoulUnseenOrWhenTheOpponentHadNotDashed) {
+  Params p = NoNoise();
+  p.foul_detect_probability = 0.0;
+  World w = FoulSituation(p);
+  ApplyBody(p, w, kL1, BodyCommand::Tackle(0.0), nullptr, &kTackle);
+  EXPECT_EQ(w.play_mode, PlayMode::kPlayOn);
+  EXPECT_GT(w.ball.accel.x, 2.6);  // the ball is tackled away
+  // seen for sure, but r1 has not dashed for two cycles
+  p.foul_detect_probability = 1.0;
+  World w2 = FoulSituation(p);
+  Step(p, w2);
+  TrainerMoveBall(w2, {0.0, 0.0});
+  ApplyBody(p, w2, kL1, BodyCommand::Tackle(0.0), nullptr, &kTackle);
+  EXPECT_EQ(w2.play_mode, PlayMode::kPlayOn);
+  // a draw in (0, 1) is taken as forced
+  p.foul_detect_probability = 0.5;
+  World w3 = FoulSituation(p);
+  const ForcedDraws unseen{1, 0, -1};
+  ApplyBody(p, w3, kL1, BodyCommand::Tackle(0.0), nullptr, &unseen);
+  EXPECT_EQ(w3.play_mode, PlayMode::kPlayOn);
+  World w4 = FoulSituation(p);
+  const ForcedDraws seen{1, 1, -1};
+  ApplyBody(p, w4, kL1, BodyCommand::Tackle(0.0), nullptr, &seen);
+  EXPECT_EQ(w4.play_mode, PlayMode::kFoulChargeLeft);
+}
+
+TEST(RefereeFoulTest, IntentionalFoulsFreezeTheFouledAndEarnYellowThenRed) {
+  Params p = NoNoise();
+  p.foul_detect_probability = 1.0;
+  World w = FoulSituation(p);
+  ASSERT_TRUE(ApplyBody(p, w, kL1, BodyCommand::Tackle(0.0, true), nullptr, &kTackle));
+  EXPECT_EQ(w.play_mode, PlayMode::kFoulChargeLeft);
+  EXPECT_TRUE(w.players[kL1].yellow_card);
+  EXPECT_EQ(w.players[kL1].tackle_cycles, 0);  // an intentional foul's tackler is not held
+  EXPECT_EQ(w.players[kR1].foul_cycles, static_cast<int>(p.foul_cycles));
+  EXPECT_FALSE(ApplyBody(p, w, kR1, BodyCommand::Turn(10.0)));  // frozen at once
+  for (int k = 0; k + 1 < static_cast<int>(p.foul_cycles); ++k) Step(p, w);
+  EXPECT_FALSE(ApplyBody(p, w, kR1, BodyCommand::Turn(10.0)));
+  Step(p, w);
+  EXPECT_TRUE(ApplyBody(p, w, kR1, BodyCommand::Turn(10.0)));
+  // the same again: a second yellow card is a red card, the player is sent off
+  World again = FoulSituation(p);
+  again.players[kL1].yellow_card = true;
+  ApplyBody(p, again, kL1, BodyCommand::Tackle(0.0, true), nullptr, &kTackle);
+  EXPECT_EQ(again.play_mode, PlayMode::kFoulChargeLeft);
+  EXPECT_FALSE(again.players[kL1].enabled);
+  EXPECT_TRUE(again.players[kL1].red_card);
+  EXPECT_FALSE(again.players[kL1].yellow_card);
+  // red_card_probability 1: straight to red
+  p.red_card_probability = 1.0;
+  World red = FoulSituation(p);
+  ApplyBody(p, red, kL1, BodyCommand::Tackle(0.0, true), nullptr, &kTackle);
+  EXPECT_FALSE(red.players[kL1].enabled);
+  EXPECT_TRUE(red.players[kL1].red_card);
+}
+
+TEST(RefereeFoulTest, AnIntentionalFoulWithoutAnOpponentOnTheBallIsAPlainTackle) {
+  Params p = NoNoise();
+  p.foul_detect_probability = 1.0;
+  World w = InMode(p, PlayMode::kPlayOn, {0.0, 0.0});
+  AddPlayer(p, w, Side::kLeft, 1, false, {-1.0, 0.0}, 0.0);
+  AddPlayer(p, w, Side::kRight, 1, false, {20.0, 0.0}, 0.0);
+  ApplyBody(p, w, kL1, BodyCommand::Tackle(0.0, true), nullptr, &kTackle);
+  EXPECT_EQ(w.play_mode, PlayMode::kPlayOn);
+  EXPECT_GT(w.players[kL1].tackle_cycles, 0);  // not a foul: the tackler is held
+  EXPECT_EQ(w.players[kR1].foul_cycles, 0);
+}
+
+TEST(RefereeFoulTest, AFoulInTheFoulersPenaltyAreaGivesAnIndirectFreeKick) {
+  Params p = NoNoise();
+  p.foul_detect_probability = 1.0;
+  World w = InMode(p, PlayMode::kPlayOn, {-40.0, 0.0});
+  AddPlayer(p, w, Side::kLeft, 1, false, {-41.0, 0.0}, 0.0);
+  AddPlayer(p, w, Side::kRight, 1, false, {-40.3, 0.4}, 0.0);
+  ASSERT_TRUE(ApplyBody(p, w, kR1, BodyCommand::Dash(1.0)));
+  Step(p, w);
+  const Vec2 still{};
+  const double body = 0.0;
+  TrainerMovePlayer(p, w, kR1, {-40.3, 0.4}, &body, &still);
+  TrainerMoveBall(w, {-40.0, 0.0});
+  ApplyBody(p, w, kL1, BodyCommand::Tackle(0.0), nullptr, &kTackle);
+  ASSERT_EQ(w.play_mode, PlayMode::kFoulChargeLeft);
+  for (int k = 0; k < 30; ++k) Step(p, w);
+  // in the stoppage the fouling side is cleared to the goal area's length (5.5 m), not 9.15 m
+  const double d = w.players[kL1].pos.dist(w.ball.pos);
+  EXPECT_GT(d, Params::kGoalAreaLength + 0.3);
+  EXPECT_LT(d, kClearRadius);
+  Step(p, w);
+  EXPECT_EQ(w.play_mode, PlayMode::kIndirectFreeKickRight);
+}
+
 }  // namespace
 }  // namespace imbbop

@@ -391,5 +391,105 @@ TEST(TrainerTest, RecoverRestoresStaminaRecoveryEffortAndCapacity) {
   EXPECT_EQ(pl.capacity, p.stamina_capacity);
 }
 
+// --- tackle (Player::tackle, docs/rcssserver-rules.md §2.8) ---
+
+constexpr ForcedDraws kSucceed{1, -1, -1};
+constexpr ForcedDraws kFail{0, -1, -1};
+
+TEST(StepTest, TackleStraightAheadPushesTheBallWithTheFullTacklePower) {
+  const Params p = NoNoise();
+  World w = PlayOn(p);
+  AddPlayer(p, w, Side::kLeft, 1, false, {0.0, 0.0}, 0.0);
+  TrainerMoveBall(w, {0.5, 0.0});
+  ASSERT_TRUE(ApplyBody(p, w, kL1, BodyCommand::Tackle(0.0), nullptr, &kSucceed));
+  // 100 * tackle_power_rate 0.027 along the body, the ball straight ahead (no angle loss)
+  EXPECT_NEAR(w.ball.accel.x, 2.7, 1e-12);
+  EXPECT_NEAR(w.ball.accel.y, 0.0, 1e-12);
+  EXPECT_EQ(w.players[kL1].counts.tackle, 1);
+  Step(p, w);
+  EXPECT_NEAR(w.ball.vel.x, 2.7 * p.ball_decay, 1e-12);  // the trace's 2.538
+}
+
+TEST(StepTest, TackleSidewaysLosesPowerWithTheAngle) {
+  const Params p = NoNoise();
+  World w = PlayOn(p);
+  AddPlayer(p, w, Side::kLeft, 1, false, {0.0, 0.0}, 0.0);
+  TrainerMoveBall(w, {0.5, 0.0});
+  ASSERT_TRUE(ApplyBody(p, w, kL1, BodyCommand::Tackle(90.0), nullptr, &kSucceed));
+  // (1 - 90/180) of 2.7, toward +y (w2_tackle_free_ball: vel.y 1.269 after the decay)
+  EXPECT_NEAR(w.ball.accel.x, 0.0, 1e-12);
+  EXPECT_NEAR(w.ball.accel.y, 1.35, 1e-12);
+  // a ball off the body's axis: the push loses 0.5 * |angle to the ball| / pi
+  World w2 = PlayOn(p);
+  AddPlayer(p, w2, Side::kLeft, 1, false, {0.0, 0.0}, 0.0);
+  TrainerMoveBall(w2, {0.5, 0.5});
+  ASSERT_TRUE(ApplyBody(p, w2, kL1, BodyCommand::Tackle(0.0), nullptr, &kSucceed));
+  EXPECT_NEAR(w2.ball.accel.x, 2.7 * (1.0 - 0.5 * 0.25), 1e-12);
+}
+
+TEST(StepTest, TackleFailsBehindOutOfReachOrByTheDraw) {
+  const Params p = NoNoise();
+  // behind the body: tackle_back_dist 0, no tackle area at all
+  World w = PlayOn(p);
+  AddPlayer(p, w, Side::kLeft, 1, false, {0.0, 0.0}, 180.0);
+  TrainerMoveBall(w, {0.5, 0.0});
+  ASSERT_TRUE(ApplyBody(p, w, kL1, BodyCommand::Tackle(0.0), nullptr, &kSucceed));
+  EXPECT_EQ(w.ball.accel, Vec2{});
+  EXPECT_EQ(w.players[kL1].tackle_cycles, static_cast<int>(p.tackle_cycles));
+  // beyond tackle_dist ahead: failure probability >= 1
+  World w2 = PlayOn(p);
+  AddPlayer(p, w2, Side::kLeft, 1, false, {0.0, 0.0}, 0.0);
+  TrainerMoveBall(w2, {2.0, 0.0});
+  ApplyBody(p, w2, kL1, BodyCommand::Tackle(0.0), nullptr, &kSucceed);
+  EXPECT_EQ(w2.ball.accel, Vec2{});
+  // within reach, but the draw fails
+  World w3 = PlayOn(p);
+  AddPlayer(p, w3, Side::kLeft, 1, false, {0.0, 0.0}, 0.0);
+  TrainerMoveBall(w3, {0.5, 0.0});
+  ApplyBody(p, w3, kL1, BodyCommand::Tackle(0.0), nullptr, &kFail);
+  EXPECT_EQ(w3.ball.accel, Vec2{});
+  EXPECT_EQ(w3.players[kL1].counts.tackle, 1);
+}
+
+TEST(StepTest, ASuccessfulTackleInAStoppageLeavesTheBall) {
+  const Params p = NoNoise();
+  World w = MakeWorld(p, 1);
+  TrainerChangeMode(p, w, PlayMode::kFreeKickFaultLeft);
+  AddPlayer(p, w, Side::kLeft, 1, false, {0.0, 0.0}, 0.0);
+  TrainerMoveBall(w, {0.5, 0.0});
+  ApplyBody(p, w, kL1, BodyCommand::Tackle(0.0), nullptr, &kSucceed);
+  EXPECT_EQ(w.ball.accel, Vec2{});
+  // catch_fault is not among those modes
+  World w2 = MakeWorld(p, 1);
+  TrainerChangeMode(p, w2, PlayMode::kCatchFaultLeft);
+  AddPlayer(p, w2, Side::kLeft, 1, false, {0.0, 0.0}, 0.0);
+  TrainerMoveBall(w2, {0.5, 0.0});
+  ApplyBody(p, w2, kL1, BodyCommand::Tackle(0.0), nullptr, &kSucceed);
+  EXPECT_NEAR(w2.ball.accel.x, 2.7, 1e-12);
+}
+
+TEST(StepTest, ATackleBansBodyCommandsForTheNextTackleCyclesMinusOneCycles) {
+  const Params p = NoNoise();
+  World w = PlayOn(p);
+  AddPlayer(p, w, Side::kLeft, 1, false, {0.0, 0.0}, 0.0);
+  TrainerMoveBall(w, {0.5, 0.0});
+  ASSERT_TRUE(ApplyBody(p, w, kL1, BodyCommand::Tackle(0.0), nullptr, &kFail));
+  EXPECT_FALSE(ApplyBody(p, w, kL1, BodyCommand::Dash(100.0)));  // one body command a cycle
+  Step(p, w);
+  const int banned = static_cast<int>(p.tackle_cycles) - 1;  // 9 (w2_tackle_free_ball)
+  for (int k = 0; k < banned; ++k) {
+    EXPECT_GT(w.players[kL1].tackle_cycles, 0) << k;  // fullstate's 't'
+    for (const BodyCommand& c : {BodyCommand::Dash(100.0), BodyCommand::Turn(30.0),
+                                 BodyCommand::Kick(100.0, 0.0), BodyCommand::Tackle(0.0)}) {
+      EXPECT_FALSE(ApplyBody(p, w, kL1, c)) << k;
+    }
+    EXPECT_TRUE(ApplyTurnNeck(p, w, kL1, 10.0)) << k;  // the neck is free
+    Step(p, w);
+  }
+  EXPECT_EQ(w.players[kL1].tackle_cycles, 0);
+  EXPECT_EQ(w.players[kL1].counts.dash, 0);
+  EXPECT_TRUE(ApplyBody(p, w, kL1, BodyCommand::Dash(100.0)));
+}
+
 }  // namespace
 }  // namespace imbbop

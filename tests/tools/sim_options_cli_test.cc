@@ -197,8 +197,8 @@ TEST(SimOptionsCli, ManyUnsimulatedValuesAreSummarised) {
   std::string text;
   for (int k = 0; k < 25; ++k) text += "server::clang_win_size = 1\n";  // one key, kept once
   text +=
-      "server::tackle_cycles = 3\nserver::tackle_dist = 1\nserver::tackle_exponent = 2\n"
-      "server::foul_cycles = 1\nserver::keepaway = true\nserver::keepaway_length = 1\n"
+      "server::audio_cut_dist = 3\nserver::clang_mess_delay = 1\nserver::connect_wait = 2\n"
+      "server::control_radius = 1\nserver::keepaway = true\nserver::keepaway_length = 1\n"
       "server::keepaway_width = 1\nserver::hear_max = 2\nserver::hear_inc = 2\n"
       "server::hear_decay = 2\nserver::say_msg_size = 1\nserver::port = 7000\n";
   const Result r = Imbbop("params --conf " + WriteConf(text));

@@ -11,10 +11,11 @@ namespace imbbop {
 
 // One body command (a player's first body command in a cycle counts; later ones are ignored).
 struct BodyCommand {
-  enum class Kind : std::uint8_t { kNone, kDash, kTurn, kKick, kCatch, kMove };
+  enum class Kind : std::uint8_t { kNone, kDash, kTurn, kKick, kCatch, kMove, kTackle };
   Kind kind = Kind::kNone;
-  double a = 0.0;  // dash/kick power, turn moment (deg), catch direction (deg), move x (m)
-  double b = 0.0;  // dash/kick direction (deg), move y (m)
+  double a = 0.0;  // dash/kick power, turn moment (deg), catch direction (deg), move x (m),
+                   // tackle direction (deg)
+  double b = 0.0;  // dash/kick direction (deg), move y (m), tackle: 1 for an intentional foul
 
   // (dash power dir): power in [min_dash_power, max_dash_power], dir deg relative to the body.
   static BodyCommand Dash(double power, double dir = 0.0) { return {Kind::kDash, power, dir}; }
@@ -26,6 +27,11 @@ struct BodyCommand {
   static BodyCommand Catch(double dir) { return {Kind::kCatch, dir, 0.0}; }
   // (move x y): in the player's own side's frame, as a client sends it (m).
   static BodyCommand Move(double x, double y) { return {Kind::kMove, x, y}; }
+  // (tackle POWER [FOUL]): POWER is the push's direction in deg relative to the body (protocol
+  // >= 12, clipped to [minmoment, maxmoment]); foul: (tackle POWER true|on), an intentional foul.
+  static BodyCommand Tackle(double power, bool foul = false) {
+    return {Kind::kTackle, power, foul ? 1.0 : 0.0};
+  }
 };
 
 // What one player sends in a cycle.

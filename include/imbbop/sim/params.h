@@ -96,6 +96,19 @@ enum class ParamCheck { kAny, kPositive, kNonNegative, kUnitInterval, kInteger, 
   X(forbid_kick_off_offside, 1.0, kBool, "1: players are kept in their half at kick-off")      \
   X(use_offside, 1.0, kBool, "1: the offside rule and the kick-off placement are on")          \
   X(offside_active_area_size, 2.5, kNonNegative, "m, a missed kick this near calls offside")   \
+  X(tackle_dist, 2.0, kNonNegative, "m, tackle reach ahead of the body")                       \
+  X(tackle_back_dist, 0.0, kNonNegative, "m, tackle reach behind the body (0: none)")          \
+  X(tackle_width, 1.25, kPositive, "m, tackle reach sideways")                                 \
+  X(tackle_exponent, 6.0, kNonNegative, "exponent of the tackle failure probability")          \
+  X(tackle_cycles, 10.0, kInteger, "cycles a tackler's body commands are refused")             \
+  X(tackle_power_rate, 0.027, kNonNegative, "m/cycle^2 per unit of tackle power")              \
+  X(max_tackle_power, 100.0, kAny, "tackle power straight ahead")                              \
+  X(max_back_tackle_power, 0.0, kAny, "tackle power straight back")                            \
+  X(tackle_rand_factor, 2.0, kNonNegative, "tackle noise per unit of kick_rand")               \
+  X(foul_detect_probability, 0.5, kUnitInterval, "probability that the referee sees a foul")   \
+  X(foul_exponent, 10.0, kNonNegative, "the exponent instead for an intentional foul")         \
+  X(foul_cycles, 5.0, kInteger, "cycles a fouled player's body commands are refused")          \
+  X(red_card_probability, 0.0, kUnitInterval, "probability that a seen foul earns a red card") \
   X(offside_kick_margin, 9.15, kNonNegative, "m, offside players kept behind the offside spot")
 
 // A parameter of IMBBOP_SERVER_PARAMS that the simulator reads nowhere: any value has no effect.

@@ -19,8 +19,8 @@ constexpr int Sign(Side s) {
   return static_cast<int>(s);
 }
 
-// rcssserver's play modes (the ones a referee of this simulator can set; the rest of a full
-// game's modes, offside, fouls, penalties, halves, have names ready for later).
+// rcssserver's play modes (the ones a referee of this simulator can set; penalties and illegal
+// defence are not among them yet).
 enum class PlayMode : std::uint8_t {
   kNull,
   kBeforeKickOff,
@@ -49,6 +49,10 @@ enum class PlayMode : std::uint8_t {
   kCatchFaultRight,
   kIndirectFreeKickLeft,
   kIndirectFreeKickRight,
+  kFoulChargeLeft,  // a foul by the left team (FoulRef), then a free kick for the right
+  kFoulChargeRight,
+  kFoulPushLeft,  // rcssserver's other foul stoppage (no referee of the server calls it)
+  kFoulPushRight,
   kCount
 };
 

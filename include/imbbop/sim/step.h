@@ -24,14 +24,26 @@ struct Events {
   bool ball_hit_post = false;              // the ball bounced off a goal post
 };
 
+// The outcomes of rcssserver's random draws in a tackle that a trace replay takes from the trace
+// (the server draws them even with noise off). Each is -1 to draw, or 0 / 1 to force the
+// outcome; a forced outcome applies only where the server's probability is strictly between 0
+// and 1 (at 0 or 1 the draw cannot go the other way).
+struct ForcedDraws {
+  int tackle = -1;  // the tackle succeeds (probability 1 - the failure probability)
+  int foul = -1;    // the referee sees a foul (foul_detect_probability)
+  int red = -1;     // a seen foul earns the red_card_probability draw
+};
+
 // --- commands: each acts at once on world, as rcssserver does when it receives it ---
 
 // Applies one body command from slot; returns false if it was refused outright (a second body
 // command, a disabled player, a move outside the modes that allow it). A command that is taken
 // but has no effect (a kick out of reach, a catch by a field player or during a ban) returns
 // true: it uses up the cycle's body command, as in rcssserver.
+// A tackle or a foul bans a player's body commands for tackle_cycles / foul_cycles: they are
+// refused (false). forced, if given, decides a tackle's random draws (see ForcedDraws).
 bool ApplyBody(const Params& params, World& world, int slot, const BodyCommand& cmd,
-               Events* events = nullptr);
+               Events* events = nullptr, const ForcedDraws* forced = nullptr);
 // (turn_neck moment): returns false if a turn_neck was already sent this cycle.
 bool ApplyTurnNeck(const Params& params, World& world, int slot, double moment);
 

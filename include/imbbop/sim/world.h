@@ -24,6 +24,7 @@ struct Ball {
 // Per-player command counters, as fullstate's (count ...) reports them.
 struct CommandCounts {
   int kick = 0, dash = 0, turn = 0, catch_ = 0, move = 0, turn_neck = 0;
+  int tackle = 0;  // tackles taken (rcssserver's M_tackle_count; not in fullstate's counts)
 };
 
 // One player slot.
@@ -45,8 +46,15 @@ struct Player {
   double capacity = 0.0;  // stamina still recoverable this half
   int catch_ban = 0;      // cycles until the goalie may try to catch again
   int goalie_moves = 0;   // moves made since the last catch
+  // tackles and fouls (rcssserver's Player: M_tackle_cycles, M_foul_cycles, M_dash_cycles, cards)
+  int tackle_cycles = 0;     // cycles left of a tackle's ban on body commands (fullstate 't')
+  int foul_cycles = 0;       // cycles left of a fouled player's freeze (fullstate 'f')
+  int dash_cycles = -1;      // 1 when dashing this cycle, 0 the next; >= 0: "dashed" (fouls)
+  bool yellow_card = false;  // one yellow card (a second one is a red card)
+  bool red_card = false;     // sent off: the player is disabled for good
+  int foul_count = 0;        // fouls called against the player
   // this cycle's bookkeeping (reset at every step)
-  bool command_done = false;  // a body command (dash, turn, kick, catch, move) was accepted
+  bool command_done = false;  // a body command was accepted (or a tackle / foul bans them)
   bool turn_neck_done = false;
   bool kick_issued = false;    // sent a kick command this cycle
   bool kicked = false;         // sent a kick in the cycle just simulated (fullstate 'k')
@@ -115,8 +123,13 @@ struct CatchRefState {
   std::array<bool, 2> touched{};  // left / right touched the ball in this cycle
 };
 
+// FoulRef's memory: the foul's stoppage.
+struct FoulRefState {
+  int after_foul_time = 0;  // cycles spent in a foul_charge / foul_push stoppage
+};
+
 // The referee's memory between cycles: one part per rcssserver sub-referee, in the server's
-// order (src/sim/referee.cc runs them; FoulRef adds its own here).
+// order (src/sim/referee.cc runs them).
 struct RefereeState {
   TimeRefState time;             // TimeRef (src/sim/referee_time.cc)
   BallStuckRefState ball_stuck;  // BallStuckRef (src/sim/referee_ball_stuck.cc)
@@ -124,6 +137,7 @@ struct RefereeState {
   FreeKickRefState free_kick;    // FreeKickRef (src/sim/referee_free_kick.cc)
   TouchRefState touch;           // TouchRef (src/sim/referee_touch.cc)
   CatchRefState catch_;          // CatchRef (src/sim/referee_catch.cc)
+  FoulRefState foul;             // FoulRef (src/sim/referee_foul.cc)
 };
 
 // The whole state.
