@@ -119,7 +119,7 @@ struct UnsimulatedParam {
 
 // Every parameter of IMBBOP_SERVER_PARAMS the simulator does not simulate (src/sim never reads
 // it), with the reason; the command line warns when one is given a value other than the
-// profile's. Keep in step with src/sim when a feature (wind, vision, halves) arrives.
+// profile's. Keep in step with src/sim when a feature (wind, vision, penalties) arrives.
 inline constexpr UnsimulatedParam kUnsimulatedParams[] = {
     {"ball_weight", "it only matters for wind, which is not simulated"},
     {"player_weight", "it only matters for wind, which is not simulated"},
