@@ -78,7 +78,7 @@ json ReadAnnotations(const std::string& path) {
 }
 
 // Reads every input into replays; the inputs that fail go to errors (path, one-line message).
-void ReadInputs(const ViewArgs& a, const experiment::TrialSetup& setup, const Params* params,
+void ReadInputs(const ViewArgs& a, const experiment::TrialSetup& setup, const Params& params,
                 std::vector<experiment::ViewReplay>& replays, json& errors) {
   for (const std::string& path : a.files) {
     try {
@@ -89,9 +89,8 @@ void ReadInputs(const ViewArgs& a, const experiment::TrialSetup& setup, const Pa
         throw InputError(e.what());
       }
       if (experiment::IsTrialsFile(text)) {
-        if (params == nullptr) throw InputError("no parameters to play trials with");
         std::vector<experiment::ViewReplay> trials =
-            experiment::TrialsForView(path, text, *params, setup, a.max_trials);
+            experiment::TrialsForView(path, text, params, setup, a.max_trials);
         for (experiment::ViewReplay& v : trials) replays.push_back(std::move(v));
         continue;
       }
@@ -107,7 +106,7 @@ void ReadInputs(const ViewArgs& a, const experiment::TrialSetup& setup, const Pa
   }
 }
 
-// s with every occurrence of from replaced by to.
+// Replaces the one occurrence of from in s by to (std::logic_error if the template lacks it).
 void ReplaceOnce(std::string& s, std::string_view from, std::string_view to) {
   const std::size_t at = s.find(from);
   if (at == std::string::npos) {
@@ -238,7 +237,7 @@ void RunView(const ViewArgs& a) {
 
   std::vector<experiment::ViewReplay> replays;
   json errors = json::array();
-  ReadInputs(a, setup, &sim.params, replays, errors);
+  ReadInputs(a, setup, sim.params, replays, errors);
   json data = {{"format", "imbbop-view"}, {"version", 1}, {"errors", errors}};
   json& list = data["replays"] = json::array();
   for (const experiment::ViewReplay& v : replays)
