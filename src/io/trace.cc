@@ -392,7 +392,8 @@ World TraceInitialWorld(const Params& params, const Trace& trace) {
       Player& p = rep.players[tp.slot];
       p.pos = tp.pos;
       p.vel = tp.vel;
-      p.body = p.body_next = tp.body;
+      p.body_rad = p.body_rad_next = Deg2Rad(tp.body);
+      p.body = Rad2Deg(p.body_rad);
     }
     try {
       for (const std::string& t : trace.setup) ApplyTrainer(params, rep, trace, t);
@@ -416,7 +417,9 @@ World TraceInitialWorld(const Params& params, const Trace& trace) {
     const Player& r = rep.players[tp.slot];
     p.pos = {pick(r.pos.x, tp.pos.x), pick(r.pos.y, tp.pos.y)};
     p.vel = {pick(r.vel.x, tp.vel.x), pick(r.vel.y, tp.vel.y)};
-    p.body = p.body_next = pick(r.body, tp.body, true);
+    const double body = pick(r.body, tp.body, true);
+    p.body_rad = p.body_rad_next = body == r.body && replayed ? r.body_rad : Deg2Rad(body);
+    p.body = Rad2Deg(p.body_rad);
     p.neck = p.neck_next = pick(r.neck, tp.neck, true);
     p.stamina = pick(r.stamina, tp.stamina);
     p.effort = pick(r.effort, tp.effort);

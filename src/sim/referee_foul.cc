@@ -77,7 +77,7 @@ void TackleTaken(const Params& params, World& w, int slot, bool foul, const Forc
     if (rel.r2() > ball_dist2) continue;  // further than the ball
     rel = rel.rotated(-ball_angle);
     if (rel.x < 0.0 || std::fabs(rel.y) > 2.0 * params.player_size) continue;
-    if (std::fabs(NormalizeRad(Deg2Rad(p.body) - ball_angle)) > kPi * 0.5) continue;
+    if (std::fabs(NormalizeRad(p.body_rad - ball_angle)) > kPi * 0.5) continue;
     if (foul) {
       if (pre_check) {
         yellow = true;

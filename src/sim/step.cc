@@ -165,7 +165,8 @@ void IncPlayer(const Params& params, World& w, Player& p) {
     const double v = p.vel.r();
     if (v > params.player_speed_max) p.vel *= params.player_speed_max / v;
   }
-  p.body = p.body_next;
+  p.body_rad = p.body_rad_next;
+  p.body = Rad2Deg(p.body_rad);
   p.neck = p.neck_next;
   p.vel += Noise(params, w.rng, params.player_rand, p.vel);
   MoveWithPosts(params, w.rng, p, params.player_size, p.collided_post);
@@ -175,7 +176,8 @@ void IncPlayer(const Params& params, World& w, Player& p) {
 
 // Player::turnImpl (before kick-off): angles commit, the player does not move
 void TurnOnly(Player& p) {
-  p.body = p.body_next;
+  p.body_rad = p.body_rad_next;
+  p.body = Rad2Deg(p.body_rad);
   p.neck = p.neck_next;
   p.vel = {};
   p.accel = {};
@@ -208,8 +210,8 @@ void ApplyPendingDash(const Params& params, Rng& rng, Player& p) {
   const double c_left = total * c_leg / (c_leg + c_leg);
   const double c_right = total * c_leg / (c_left + c_leg);
   // unit vectors of the body and of the dash (one sincos for a forward dash)
-  const Vec2 e = Vec2::FromPolarDeg(1.0, p.body);
-  const Vec2 u = dir == 0.0 ? e : Vec2::FromPolarDeg(1.0, NormalizeDeg(p.body + dir));
+  const Vec2 e = Vec2::FromPolar(1.0, p.body_rad);
+  const Vec2 u = dir == 0.0 ? e : Vec2::FromPolar(1.0, NormalizeRad(p.body_rad + Deg2Rad(dir)));
   auto leg_accel = [&](double consumed) {
     const double pw =
         Clamp(back ? -consumed : 2.0 * consumed, params.min_dash_power, params.max_dash_power);
@@ -226,7 +228,7 @@ void ApplyPendingDash(const Params& params, Rng& rng, Player& p) {
   if (omega != 0.0) {
     const double noise =
         params.player_rand > 0.0 ? rng.Uniform(-params.player_rand, params.player_rand) : 0.0;
-    p.body_next = NormalizeDeg(p.body + Rad2Deg((1.0 + noise) * omega));
+    p.body_rad_next = NormalizeRad(p.body_rad + (1.0 + noise) * omega);
   }
   p.stamina = std::max(0.0, p.stamina - total);
 }
@@ -461,7 +463,7 @@ void Tackle(const Params& params, World& w, int slot, const BodyCommand& cmd,
   p.tackle_cycles = static_cast<int>(params.tackle_cycles);
   ++p.counts.tackle;
   bool foul = cmd.b != 0.0;
-  const Vec2 rel = (w.ball.pos - p.pos).rotated(-Deg2Rad(p.body));
+  const Vec2 rel = (w.ball.pos - p.pos).rotated(-p.body_rad);
   const double dist = rel.x > 0.0 ? params.tackle_dist : params.tackle_back_dist;
   if (std::fabs(dist) <= 1.0e-5) return;  // no tackle area on this side: no referee call
   double exponent = params.tackle_exponent;
@@ -491,7 +493,7 @@ void Tackle(const Params& params, World& w, int slot, const BodyCommand& cmd,
        (params.max_tackle_power - params.max_back_tackle_power) * (1.0 - std::fabs(angle) / kPi)) *
       params.tackle_power_rate;
   eff *= 1.0 - 0.5 * (std::fabs(rel.th()) / kPi);
-  Vec2 accel = Vec2::FromPolar(eff, angle + Deg2Rad(p.body));
+  Vec2 accel = Vec2::FromPolar(eff, angle + p.body_rad);
   if (params.kick_rand > 0.0) {
     const double pos_rate = 0.5 + 0.5 * (1.0 - prob);
     const double speed_rate =
@@ -536,8 +538,9 @@ bool ApplyBody(const Params& params, World& w, int slot, const BodyCommand& cmd,
       const double moment = Clamp(cmd.a, params.minmoment, params.maxmoment);
       const double noise =
           params.player_rand > 0.0 ? w.rng.Uniform(-params.player_rand, params.player_rand) : 0.0;
-      p.body_next = NormalizeDeg(
-          p.body + rcss::EffectiveTurn((1.0 + noise) * moment, p.vel.r(), params.inertia_moment));
+      p.body_rad_next =
+          NormalizeRad(p.body_rad + rcss::EffectiveTurn((1.0 + noise) * Deg2Rad(moment), p.vel.r(),
+                                                        params.inertia_moment));
       ++p.counts.turn;
       p.command_done = true;
       return true;
@@ -554,10 +557,10 @@ bool ApplyBody(const Params& params, World& w, int slot, const BodyCommand& cmd,
         return true;
       }
       const Vec2 rpos = w.ball.pos - p.pos;
-      const double dir_diff = rcss::KickDirDiff(rpos, p.body);
+      const double dir_diff = rcss::KickDirDiffRad(rpos, p.body_rad);
       const double dist_ball = rcss::KickDistBall(params, rpos.r());
       const double eff = rcss::KickAccel(params, power, dir_diff, dist_ball);
-      Vec2 accel = Vec2::FromPolar(eff, Deg2Rad(dir) + Deg2Rad(p.body));
+      Vec2 accel = Vec2::FromPolar(eff, Deg2Rad(dir) + p.body_rad);
       if (params.kick_rand > 0.0) {
         const double pos_rate = 0.5 + 0.25 * (dir_diff / kPi + dist_ball / params.kickable_margin);
         const double speed_rate =
@@ -582,7 +585,7 @@ bool ApplyBody(const Params& params, World& w, int slot, const BodyCommand& cmd,
       if (!p.goalie || p.catch_ban > 0 || w.play_mode != PlayMode::kPlayOn) return true;
       p.catch_ban = static_cast<int>(params.catch_ban_cycle);
       const double catch_angle =
-          Deg2Rad(p.body) + Deg2Rad(Clamp(cmd.a, params.min_catch_angle, params.max_catch_angle));
+          p.body_rad + Deg2Rad(Clamp(cmd.a, params.min_catch_angle, params.max_catch_angle));
       const Vec2 rotated = (w.ball.pos - p.pos).rotated(-catch_angle);
       if (!InRect(rotated, params.catchable_area_l, params.catchable_area_w)) return true;
       if (w.rng.Bernoulli(params.catch_probability)) {
@@ -590,7 +593,7 @@ bool ApplyBody(const Params& params, World& w, int slot, const BodyCommand& cmd,
         const double mag = to_ball.r() - params.ball_size - params.player_size;
         to_ball = to_ball.with_length(mag);
         p.pos += to_ball;
-        p.body_next = to_ball.th_deg();
+        p.body_rad_next = to_ball.th();
         p.vel = {};
         ++p.counts.catch_;
         p.goalie_moves = 0;
@@ -646,7 +649,11 @@ void TrainerMovePlayer(const Params& params, World& w, int slot, Vec2 pos, const
                        const Vec2* vel) {
   Player& p = w.players[slot];
   p.pos = pos;
-  if (body != nullptr) p.body = p.body_next = NormalizeDeg(*body);
+  // the trainer's angle is clipped to the moment's range, not normalised (Coach::move)
+  if (body != nullptr) {
+    p.body_rad = p.body_rad_next = Deg2Rad(Clamp(*body, params.minmoment, params.maxmoment));
+    p.body = Rad2Deg(p.body_rad);
+  }
   if (vel != nullptr) p.vel = *vel;
   detail::Collisions(params, w);
 }
@@ -725,7 +732,7 @@ Events Step(const Params& params, World& w) {
     detail::Collisions(params, w);
     if (w.ball_catcher >= 0) {
       const Player& g = w.players[w.ball_catcher];
-      w.ball.pos = g.pos + Vec2::FromPolarDeg(params.player_size + params.ball_size, g.body);
+      w.ball.pos = g.pos + Vec2::FromPolar(params.player_size + params.ball_size, g.body_rad);
       w.ball.vel = {};
       w.ball.accel = {};
     }

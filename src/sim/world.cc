@@ -33,7 +33,8 @@ Player& AddPlayer(const Params& params, World& world, Side side, int unum, bool 
   p.unum = unum;
   p.goalie = goalie;
   p.pos = pos;
-  p.body = p.body_next = NormalizeDeg(body);
+  p.body_rad = p.body_rad_next = Deg2Rad(NormalizeDeg(body));
+  p.body = Rad2Deg(p.body_rad);
   p.stamina = params.stamina_max;
   p.effort = params.effort_init;
   p.recovery = params.recover_init;
@@ -83,7 +84,7 @@ std::uint64_t Hash(const World& w) {
     h.I(p.goalie);
     h.V(p.pos);
     h.V(p.vel);
-    h.D(p.body);
+    h.D(p.body_rad);
     h.D(p.neck);
     h.D(p.stamina);
     h.D(p.effort);

@@ -34,7 +34,9 @@ constexpr int kCycles = 10000;
 // the change under review).
 // (Changed with TimeRef: half time at cycle 3,000 and time over at 6,000 now interrupt the game;
 // the policy's trainer restarts play each time; Hash now covers TimeRef's and OffsideRef's memory.)
-constexpr std::uint64_t kGoldenHash = 0x82d651eb99ee98f4ULL;
+// (Changed when the body direction became radians, as the server stores it, and Deg2Rad the
+// server's a * (pi / 180): the turns, dashes and kicks change in their last bits.)
+constexpr std::uint64_t kGoldenHash = 0x1ba91005bb514dd8ULL;
 
 // Both teams of 11, left goalie at its goal, field players spread over their halves.
 void AddTeams(const Params& params, World& w) {
@@ -104,8 +106,9 @@ TEST(DeterminismTest, SameSeedGivesGoldenHash) {
   const int restarts = Play(params, w, kCycles);
   const std::uint64_t h = Hash(w);
   EXPECT_EQ(h, kGoldenHash) << fmt::format("the hash is now 0x{:016x}ULL", h);
-  // the run is a real game: the clock ran and the policy moved players and ball about
-  EXPECT_GE(w.time, kCycles);
+  // the run is a real game: the clock ran (a kick called offside stops it for that cycle, each
+  // such call a restart) and the policy moved players and ball about
+  EXPECT_GE(w.time, kCycles - restarts);
   EXPECT_GT(w.players[SlotOf(Side::kLeft, 5)].counts.dash, 100);
   EXPECT_GT(w.players[SlotOf(Side::kRight, 5)].counts.turn, 10);
   int kicks = 0;

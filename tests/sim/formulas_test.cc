@@ -112,14 +112,16 @@ TEST(FormulasTest, ATurnTurnsByTheEffectiveTurn) {
   ASSERT_TRUE(ApplyBody(p, w, kL1, BodyCommand::Dash(100.0)));
   Step(p, w);
   for (const double moment : {120.0, -45.0, 400.0}) {
-    const double body = w.players[kL1].body;
+    const double body_rad = w.players[kL1].body_rad;
     const double speed = w.players[kL1].vel.r();
     ASSERT_TRUE(ApplyBody(p, w, kL1, BodyCommand::Turn(moment)));
     Step(p, w);
+    // the server turns in radians: normalize_angle(body + Deg2Rad(clipped) / (1 + I * speed))
     const double clipped = std::clamp(moment, p.minmoment, p.maxmoment);
-    EXPECT_EQ(w.players[kL1].body,
-              NormalizeDeg(body + rcss::EffectiveTurn(clipped, speed, p.inertia_moment)))
-        << moment;
+    const double expected =
+        NormalizeRad(body_rad + rcss::EffectiveTurn(Deg2Rad(clipped), speed, p.inertia_moment));
+    EXPECT_EQ(w.players[kL1].body_rad, expected) << moment;
+    EXPECT_EQ(w.players[kL1].body, Rad2Deg(expected)) << moment;
   }
   // TurnMomentFor is its inverse
   EXPECT_NEAR(rcss::EffectiveTurn(rcss::TurnMomentFor(37.0, 0.4, 5.0), 0.4, 5.0), 37.0, 1e-12);

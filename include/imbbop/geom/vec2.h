@@ -11,11 +11,11 @@ inline constexpr double kPi = std::numbers::pi;
 
 // Degrees to radians.
 constexpr double Deg2Rad(double deg) {
-  return deg * kPi / 180.0;
+  return deg * (kPi / 180.0);
 }
 // Radians to degrees.
 constexpr double Rad2Deg(double rad) {
-  return rad * 180.0 / kPi;
+  return rad * (180.0 / kPi);
 }
 // An angle in radians mapped to (-pi, pi].
 double NormalizeRad(double rad);

@@ -16,10 +16,14 @@ namespace imbbop::rcss {
 
 // --- kick (Player::kick) ---
 
-// The angle (rad, in [0, pi]) between the body direction body (deg) and the ball at rel (m,
-// ball minus player): the kick's dir_diff.
+// The angle (rad, in [0, pi]) between the body direction body_rad (rad) and the ball at rel
+// (m, ball minus player): the kick's dir_diff.
+inline double KickDirDiffRad(Vec2 rel, double body_rad) {
+  return std::fabs(NormalizeRad(rel.th() - body_rad));
+}
+// KickDirDiffRad with the body direction body in deg.
 inline double KickDirDiff(Vec2 rel, double body) {
-  return std::fabs(NormalizeRad(rel.th() - Deg2Rad(body)));
+  return KickDirDiffRad(rel, Deg2Rad(body));
 }
 
 // The kick's dist_ball (m): the gap between the ball at distance r (m) from the player's centre
@@ -84,8 +88,8 @@ void InertiaStep(T& pos, T& vel, double decay) {
 
 // --- turn (Player::turn) ---
 
-// The turn (deg) a clipped moment (deg) gives a player moving at speed (m/cycle) with
-// inertia_moment (1): moment / (1 + inertia_moment * speed), noise not included.
+// The turn (deg or rad, as the moment) a clipped moment gives a player moving at speed (m/cycle)
+// with inertia_moment (1): moment / (1 + inertia_moment * speed), noise not included.
 inline double EffectiveTurn(double moment, double speed, double inertia_moment) {
   return moment / (1.0 + inertia_moment * speed);
 }

@@ -36,8 +36,9 @@ struct Player {
   Vec2 pos;                // m
   Vec2 vel;                // m/cycle
   Vec2 accel;              // m/cycle^2, from this cycle's dash
-  double body = 0.0;       // deg, global body direction (committed at the last step)
-  double body_next = 0.0;  // deg, body direction a turn this cycle has set (= body otherwise)
+  double body = 0.0;  // deg, global body direction (committed): Rad2Deg(body_rad), kept by the step
+  double body_rad = 0.0;       // rad, the body direction as rcssserver stores it (the state)
+  double body_rad_next = 0.0;  // rad, body direction a turn this cycle has set (= body_rad)
   double neck = 0.0;       // deg, neck relative to the body (committed)
   double neck_next = 0.0;  // deg, neck after this cycle's turn_neck
   double stamina = 0.0;
