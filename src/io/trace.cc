@@ -29,8 +29,8 @@ using nlohmann::json;
 
 [[noreturn]] void Fail(const std::string& path, int line, const std::string& what) {
   // the path and what (which may quote the trace) escaped: one line, bounded
-  throw TraceError(fmt::format("{}:{}: {}", Escaped(path), line,
-                               Escaped(what, limits::kMaxMessageChars)));
+  throw TraceError(
+      fmt::format("{}:{}: {}", Escaped(path), line, Escaped(what, limits::kMaxMessageChars)));
 }
 
 // j[key], or nullptr when j is not an object or has no key (a const operator[] on a missing key
@@ -148,6 +148,21 @@ TraceState ReadState(const json& j, const std::map<std::string, int>& slots,
     tp.capacity = Num(p, "capacity", path, line, who);
     tp.goalie = Bool(p, "goalie", path, line, who);
     tp.kicked = Bool(p, "kicked", path, line, who);
+    if (const json* counts = Field(p, "counts"); counts != nullptr) {
+      if (!counts->is_object()) Fail(path, line, who + "'counts' is not an object");
+      auto count = [&](const char* name) {
+        const json* n = Field(*counts, name);
+        if (n == nullptr) Fail(path, line, fmt::format("{}counts: missing '{}'", who, name));
+        return Int(*n, who + "counts " + name, 0, kMaxInt, path, line);
+      };
+      tp.counts.kick = count("kick");
+      tp.counts.dash = count("dash");
+      tp.counts.turn = count("turn");
+      tp.counts.catch_ = count("catch");
+      tp.counts.move = count("move");
+      tp.counts.turn_neck = count("turn_neck");
+      tp.has_counts = true;
+    }
     s.players.push_back(tp);
   }
   return s;
@@ -569,6 +584,24 @@ ConformanceResult ReplayTrace(const Trace& trace, std::vector<std::string>* log)
                                     PlayModeName(w.play_mode), e.pmode_name, w.score[0], w.score[1],
                                     e.score[0], e.score[1], w.time, e.t);
       }
+    }
+    // the commands the server accepted: its counters against ours
+    for (const TracePlayer& tp : e.players) {
+      if (!tp.has_counts) continue;
+      const CommandCounts& o = w.players[tp.slot].counts;
+      const CommandCounts& s = tp.counts;
+      if (o.kick == s.kick && o.dash == s.dash && o.turn == s.turn && o.catch_ == s.catch_ &&
+          o.move == s.move && o.turn_neck == s.turn_neck) {
+        continue;
+      }
+      if (r.count_mismatches++ == 0) {
+        r.first_count_mismatch = c.step;
+        r.count_detail = fmt::format(
+            "{} kick/dash/turn/catch/move/turn_neck {}/{}/{}/{}/{}/{} (server {}/{}/{}/{}/{}/{})",
+            Key(trace, tp.slot), o.kick, o.dash, o.turn, o.catch_, o.move, o.turn_neck, s.kick,
+            s.dash, s.turn, s.catch_, s.move, s.turn_neck);
+      }
+      break;
     }
     Track(r.pos, w.ball.pos.x, e.ball_pos.x, c.step, "ball pos.x", false, log);
     Track(r.pos, w.ball.pos.y, e.ball_pos.y, c.step, "ball pos.y", false, log);

@@ -67,6 +67,29 @@ TEST(TraceTest, ACorruptedTraceFails) {
   fs::remove(path);
 }
 
+TEST(TraceTest, TheServersCommandCountersAreChecked) {
+  // the server counts the commands it accepted; a record claiming one dash fewer than l1 sent
+  // by step 5 fails on the counters alone (every position and velocity still matches)
+  std::ifstream in(kData + "/traces/dash_fwd100_30.jsonl");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string path = TempFile("counts.jsonl", text);
+  EXPECT_TRUE(ReplayTrace(LoadTrace(path)).passed());
+  const std::string from = "\"counts\": {\"kick\": 0, \"dash\": 5,";
+  const auto at = text.find(from);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, from.size(), "\"counts\": {\"kick\": 0, \"dash\": 4,");
+  const std::string bad = TempFile("counts_bad.jsonl", text);
+  const ConformanceResult r = ReplayTrace(LoadTrace(bad));
+  EXPECT_FALSE(r.passed());
+  EXPECT_EQ(r.count_mismatches, 1);
+  EXPECT_EQ(r.first_count_mismatch, 5);
+  EXPECT_NE(r.count_detail.find("l1"), std::string::npos) << r.count_detail;
+  EXPECT_LE(r.pos.ratio, 1.0);
+  EXPECT_EQ(RunImbbop("conformance " + bad), 1);
+  fs::remove(path);
+  fs::remove(bad);
+}
+
 TEST(TraceTest, TheReplayTakesATacklesOutcomeFromTheTrace) {
   // w2_tackle_free_ball's first cycle: l1 tackles the ball 0.5 m ahead and the server's draw
   // took it (failure probability 2.4e-4); the same record rewritten as a failed tackle (the

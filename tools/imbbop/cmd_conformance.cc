@@ -23,7 +23,9 @@ void AddConformance(CLI::App& app) {
       "players' commands, step, and compare with the server's fullstate. Prints per scenario the\n"
       "worst error in position, velocity, angle and stamina with the step where it happened.\n"
       "Exit status 1 if any error exceeds the server's print precision (6 significant digits)\n"
-      "or a play mode, score or time differs; 2 if a trace cannot be read.");
+      "or a play mode, score or time differs, or the server's counters of the commands it\n"
+      "accepted (kick, dash, turn, catch, move, turn_neck) differ from ours; 2 if a trace\n"
+      "cannot be read.");
   auto files = std::make_shared<std::vector<std::string>>();
   auto quiet = std::make_shared<bool>(false);
   cmd->add_option("traces", *files, "trace files (.jsonl)")->required();
@@ -59,6 +61,10 @@ void AddConformance(CLI::App& app) {
       if (r.mode_mismatches > 0) {
         fmt::print("  mode/score/time differ in {} records, first at step {}: {}\n",
                    r.mode_mismatches, r.first_mode_mismatch, r.mode_detail);
+      }
+      if (r.count_mismatches > 0) {
+        fmt::print("  accepted commands differ in {} records, first at step {}: {}\n",
+                   r.count_mismatches, r.first_count_mismatch, r.count_detail);
       }
       for (const std::string& l : log) fmt::print("    {}\n", l);
     }

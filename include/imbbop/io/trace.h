@@ -38,6 +38,10 @@ struct TracePlayer {
   double stamina = 0.0, effort = 0.0, recovery = 0.0, capacity = 0.0;
   bool goalie = false;
   bool kicked = false;  // fullstate 'k' flag
+  // The player's command counters as the server printed them (kick, dash, turn, catch, move,
+  // turn_neck: the commands it accepted); has_counts is false for a record without them.
+  CommandCounts counts;
+  bool has_counts = false;
 };
 
 // A fullstate: the whole observable world at one moment.
@@ -110,13 +114,16 @@ struct ConformanceResult {
   std::string scenario;
   int steps = 0;
   WorstError pos, vel, angle, stamina;
-  int mode_mismatches = 0;      // records whose play mode, score or time differ
-  int first_mode_mismatch = 0;  // step of the first of them
-  std::string mode_detail;      // what differed there
+  int mode_mismatches = 0;       // records whose play mode, score or time differ
+  int first_mode_mismatch = 0;   // step of the first of them
+  std::string mode_detail;       // what differed there
+  int count_mismatches = 0;      // records where a player's accepted-command counters differ
+  int first_count_mismatch = 0;  // step of the first of them
+  std::string count_detail;      // what differed there
   // Whether every quantity is within tolerance and every mode, score and time matches.
   bool passed() const {
-    return mode_mismatches == 0 && pos.ratio <= 1.0 && vel.ratio <= 1.0 && angle.ratio <= 1.0 &&
-           stamina.ratio <= 1.0;
+    return mode_mismatches == 0 && count_mismatches == 0 && pos.ratio <= 1.0 && vel.ratio <= 1.0 &&
+           angle.ratio <= 1.0 && stamina.ratio <= 1.0;
   }
 };
 
