@@ -70,8 +70,8 @@ imbbop_add_layer(sim
   SOURCES src/sim/params.cc src/sim/play_mode.cc src/sim/rng.cc src/sim/world.cc src/sim/step.cc
           src/sim/referee.cc src/sim/referee_ball_stuck.cc src/sim/referee_offside.cc
           src/sim/referee_free_kick.cc src/sim/referee_touch.cc src/sim/referee_catch.cc
-          src/sim/referee_foul.cc
-          src/sim/referee_time.cc
+          src/sim/referee_foul.cc src/sim/referee_illegal_defense.cc src/sim/referee_penalty.cc
+          src/sim/referee_time.cc src/sim/view.cc src/sim/server_real.cc
   DEPS imbbop::geom)
 imbbop_add_layer(model
   SOURCES src/model/imbbop.cc src/model/ball.cc src/model/estimate.cc src/model/shot.cc
@@ -93,7 +93,7 @@ file(CONFIGURE OUTPUT ${PROJECT_BINARY_DIR}/generated/agent/strategy_list.inc
      CONTENT "${IMBBOP_STRATEGY_LIST}" @ONLY)
 imbbop_add_layer(agent
   SOURCES src/agent/belief.cc src/agent/world_model.cc src/agent/skills.cc src/agent/strategy.cc src/agent/striker.cc
-          src/agent/goalie.cc ${IMBBOP_STRATEGY_SOURCES}
+          src/agent/goalie.cc src/agent/random_agent.cc ${IMBBOP_STRATEGY_SOURCES}
   DEPS imbbop::model)
 target_include_directories(imbbop_agent PRIVATE
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated/agent>)
@@ -110,6 +110,7 @@ imbbop_add_layer(experiment
   SOURCES src/experiment/stats.cc src/experiment/breakaway.cc src/experiment/findings.cc
           src/experiment/results.cc src/experiment/report.cc src/experiment/trials.cc
           src/experiment/result_set.cc src/experiment/trial_replays.cc src/experiment/annotate.cc
+          src/experiment/game.cc
   DEPS imbbop::agent imbbop::io PRIVATE fmt::fmt)
 
 install(DIRECTORY include/imbbop DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

@@ -152,10 +152,41 @@ std::vector<ClientCommand> ParsePlayerCommands(std::string_view text) {
       Arity(n, 1, 1, nm);
       c.kind = ClientCommand::Kind::kTurnNeck;
       c.neck_moment = arg(1);
-    } else if (nm == "say" || nm == "change_view" || nm == "done" || nm == "bye" ||
-               nm == "sense_body" || nm == "score" || nm == "ear" || nm == "synch_see" ||
-               nm == "pointto" || nm == "attentionto" || nm == "change_focus" || nm == "clang" ||
-               nm == "compression") {
+    } else if (nm == "change_view") {
+      // rcssserver's player command grammar: (change_view WIDTH) or (change_view WIDTH
+      // QUALITY), WIDTH narrow|normal|wide, QUALITY high|low; anything else is an
+      // illegal_command_form
+      Arity(n, 1, 2, nm);
+      auto word = [&](std::size_t i) -> const std::string& {
+        if (n.list[i].is_list) throw ProtocolError("(change_view) takes words, not lists");
+        return n.list[i].atom;
+      };
+      const std::string& w = word(1);
+      c.kind = ClientCommand::Kind::kChangeView;
+      if (w == "narrow") {
+        c.view_width = ViewWidth::kNarrow;
+      } else if (w == "normal") {
+        c.view_width = ViewWidth::kNormal;
+      } else if (w == "wide") {
+        c.view_width = ViewWidth::kWide;
+      } else {
+        throw ProtocolError(
+            fmt::format("(change_view) width '{}' is not narrow, normal or wide", Escaped(w)));
+      }
+      if (n.list.size() > 2) {
+        const std::string& q = word(2);
+        if (q != "high" && q != "low") {
+          throw ProtocolError(
+              fmt::format("(change_view) quality '{}' is not high or low", Escaped(q)));
+        }
+        c.view_quality = q == "high" ? 1 : -1;
+      }
+    } else if (nm == "synch_see") {
+      Arity(n, 0, 0, nm);
+      c.kind = ClientCommand::Kind::kSynchSee;
+    } else if (nm == "say" || nm == "done" || nm == "bye" || nm == "sense_body" || nm == "score" ||
+               nm == "ear" || nm == "pointto" || nm == "attentionto" || nm == "change_focus" ||
+               nm == "clang" || nm == "compression") {
       // no effect in this simulator
       c.kind = ClientCommand::Kind::kIgnored;
     } else {

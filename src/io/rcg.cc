@@ -13,6 +13,7 @@
 
 #include <fmt/format.h>
 
+#include "imbbop/sim/step.h"
 #include "rcg_show.h"
 
 namespace imbbop::io {
@@ -84,9 +85,10 @@ std::vector<Group> ParseGroups(std::string_view line, std::string_view& head) {
   return groups;
 }
 
-// A number as the log writes a parameter: integers without a point, others in shortest form.
+// A number as rcssserver's log writes a parameter: std::ostream's 6 significant digits (its
+// player_size 0.30000000000000004 is "0.3").
 std::string FormatNumber(double v) {
-  return fmt::format("{}", v + 0.0);
+  return fmt::format("{:.6g}", v + 0.0);
 }
 
 std::string FormatParam(const ParamInfo& info, double v) {
@@ -315,18 +317,21 @@ void RcgWriter::Write(const World& w) {
     fmt::format_to(out, " (({} {}) 0 ", left ? 'l' : 'r', unum);
     if (p.enabled) {
       fmt::format_to(out,
-                     "{:#x} {} {} {} {} {} {} (v h {}) (fp 0 0) (s {:.6g} {:.6g} {:.6g} {:.6g})",
+                     "{:#x} {} {} {} {} {} {} (v {} {}) (fp 0 0) (s {:.6g} {:.6g} {:.6g} {:.6g})",
                      states[slot], Round(p.pos.x, 1e4), Round(p.pos.y, 1e4), Round(p.vel.x, 1e4),
-                     Round(p.vel.y, 1e4), Round(p.body, 1e3), Round(p.neck, 1e3), view_width_,
-                     p.stamina + 0.0, p.effort + 0.0, p.recovery + 0.0, p.capacity + 0.0);
+                     Round(p.vel.y, 1e4), Round(p.body, 1e3), Round(p.neck, 1e3),
+                     p.view_high ? 'h' : 'l', VisibleAngle(view_width_, p), p.stamina + 0.0,
+                     p.effort + 0.0, p.recovery + 0.0, p.capacity + 0.0);
     } else {
       const Vec2 park = detail::ParkingSpot(slot);
       fmt::format_to(out, "0 {} {} 0 0 0 0 (v h {}) (fp 0 0) (s {:.6g} {:.6g} {:.6g} {:.6g})",
                      park.x, park.y, view_width_, stamina_max_ + 0.0, effort_init_ + 0.0,
                      recover_init_ + 0.0, capacity_ + 0.0);
     }
-    fmt::format_to(out, " (c {} {} {} {} {} {} 0 0 0 0 0 0))", c.kick, c.dash, c.turn, c.catch_,
-                   c.move, c.turn_neck);
+    // rcssserver's order: kick dash turn catch move turn_neck change_view say tackle pointto
+    // attentionto change_focus
+    fmt::format_to(out, " (c {} {} {} {} {} {} {} 0 {} 0 0 0))", c.kick, c.dash, c.turn, c.catch_,
+                   c.move, c.turn_neck, c.change_view, c.tackle);
   }
   buf_ += ")\n";
   wrote_ = true;

@@ -8,6 +8,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <system_error>
 #include <utility>
@@ -17,6 +18,7 @@
 #include "imbbop/io/escape.h"
 #include "imbbop/io/input_file.h"
 #include "imbbop/io/limits.h"
+#include "imbbop/sim/server_real.h"
 
 namespace imbbop::io {
 namespace {
@@ -67,11 +69,6 @@ constexpr std::array<KnownKey, 117> kOtherServerNames = {{
     {"hear_decay", "1"},
     {"hear_inc", "1"},
     {"hear_max", "1"},
-    {"illegal_defense_dist_x", "16.5"},
-    {"illegal_defense_duration", "20"},
-    {"illegal_defense_number", "0"},
-    {"illegal_defense_width", "40.32"},
-    {"keepaway", "false"},
     {"keepaway_length", "20"},
     {"keepaway_log_dated", "true"},
     {"keepaway_log_dir", "'./'"},
@@ -91,17 +88,6 @@ constexpr std::array<KnownKey, 117> kOtherServerNames = {{
     {"max_monitors", "-1"},
     {"olcoach_port", "6002"},
     {"old_coach_hear", "false"},
-    {"pen_allow_mult_kicks", "true"},
-    {"pen_before_setup_wait", "10"},
-    {"pen_coach_moves_players", "true"},
-    {"pen_dist_x", "42.5"},
-    {"pen_max_extra_kicks", "5"},
-    {"pen_max_goalie_dist_x", "14"},
-    {"pen_nr_kicks", "5"},
-    {"pen_random_winner", "false"},
-    {"pen_ready_wait", "10"},
-    {"pen_setup_wait", "70"},
-    {"pen_taken_wait", "150"},
     {"player_speed_max_min", "0.75"},
     {"point_to_ban", "5"},
     {"point_to_duration", "20"},
@@ -226,15 +212,20 @@ bool SplitKey(std::string_view key, std::string_view& prefix, std::string_view& 
   return true;
 }
 
-// The whole of text as a number (an optional leading '+' allowed), or false.
+// The whole of text as a number (an optional leading '+' allowed), or false. The value is the
+// one rcssserver's configuration parser gives it (ServerReal: "0.3" is 0.30000000000000004);
+// from_chars decides what is a number, and the values the server's parser does not take
+// (inf, nan) keep from_chars' value, for the finiteness check to refuse.
 bool ParseNumber(std::string_view text, double& out) {
+  const std::string_view whole = text;
   const bool plus = !text.empty() && text.front() == '+';
   if (plus) text.remove_prefix(1);
   if (text.empty() || (plus && text.front() == '-')) return false;
   double v = 0.0;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
   if (ec != std::errc() || end != text.data() + text.size()) return false;
-  out = v;
+  const std::optional<double> server = ServerReal(whole);
+  out = server ? *server : v;
   return true;
 }
 
@@ -397,8 +388,16 @@ std::string FormatValue(const ParamInfo& info, double v) {
       return v != 0.0 ? "true" : "false";
     case ParamCheck::kInteger:
       return fmt::format("{:.0f}", v);
-    default:
-      return fmt::format("{}", v);
+    default: {
+      // the shortest text that reads back as v: the server's own 6 digits when rcssserver's
+      // parser gives v from them ("0.3" for its 0.30000000000000004), else every digit needed
+      const std::string six = fmt::format("{:.6g}", v);
+      const std::optional<double> back = ServerReal(six);
+      if (back && *back == v) return six;
+      const std::string shortest = fmt::format("{}", v);
+      const std::optional<double> exact = ServerReal(shortest);
+      return exact && *exact == v ? shortest : fmt::format("{:.17g}", v);
+    }
   }
 }
 

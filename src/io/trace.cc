@@ -161,6 +161,7 @@ TraceState ReadState(const json& j, const std::map<std::string, int>& slots,
       tp.counts.catch_ = count("catch");
       tp.counts.move = count("move");
       tp.counts.turn_neck = count("turn_neck");
+      tp.counts.change_view = count("change_view");
       tp.has_counts = true;
     }
     s.players.push_back(tp);
@@ -495,6 +496,10 @@ bool RunCycle(const Params& params, World& w, const Trace& trace, const TraceCyc
             ApplyBody(params, w, slot, cc.body, nullptr, forced);
           } else if (cc.kind == ClientCommand::Kind::kTurnNeck) {
             ApplyTurnNeck(params, w, slot, cc.neck_moment);
+          } else if (cc.kind == ClientCommand::Kind::kChangeView) {
+            ApplyChangeView(w, slot, cc.view_width, cc.view_quality);
+          } else if (cc.kind == ClientCommand::Kind::kSynchSee) {
+            ApplySynchSee(w, slot);
           }
         }
       }
@@ -591,15 +596,16 @@ ConformanceResult ReplayTrace(const Trace& trace, std::vector<std::string>* log)
       const CommandCounts& o = w.players[tp.slot].counts;
       const CommandCounts& s = tp.counts;
       if (o.kick == s.kick && o.dash == s.dash && o.turn == s.turn && o.catch_ == s.catch_ &&
-          o.move == s.move && o.turn_neck == s.turn_neck) {
+          o.move == s.move && o.turn_neck == s.turn_neck && o.change_view == s.change_view) {
         continue;
       }
       if (r.count_mismatches++ == 0) {
         r.first_count_mismatch = c.step;
         r.count_detail = fmt::format(
-            "{} kick/dash/turn/catch/move/turn_neck {}/{}/{}/{}/{}/{} (server {}/{}/{}/{}/{}/{})",
-            Key(trace, tp.slot), o.kick, o.dash, o.turn, o.catch_, o.move, o.turn_neck, s.kick,
-            s.dash, s.turn, s.catch_, s.move, s.turn_neck);
+            "{} kick/dash/turn/catch/move/turn_neck/change_view {}/{}/{}/{}/{}/{}/{} (server "
+            "{}/{}/{}/{}/{}/{}/{})",
+            Key(trace, tp.slot), o.kick, o.dash, o.turn, o.catch_, o.move, o.turn_neck,
+            o.change_view, s.kick, s.dash, s.turn, s.catch_, s.move, s.turn_neck, s.change_view);
       }
       break;
     }

@@ -34,6 +34,8 @@ void RefereeKickTaken(const Params& params, World& world, int slot, Events* even
 // slot's kick found no kickable ball (Stadium::failedKickTaken).
 void RefereeFailedKickTaken(const Params& params, World& world, int slot);
 void RefereeBallCaught(const Params& params, World& world, int slot, Events* events);
+// Goalie slot's catch failed and punched the ball (Stadium::ballPunched).
+void RefereeBallPunched(const Params& params, World& world, int slot);
 // slot's tackle pushed the ball with accel (m/cycle^2); foul: an intentional foul
 // (Stadium::tackleTaken). forced decides FoulRef's draws (may be nullptr).
 void RefereeTackleTaken(const Params& params, World& world, int slot, double accel, bool foul,

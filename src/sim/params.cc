@@ -6,6 +6,8 @@
 #include <stdexcept>
 #include <system_error>
 
+#include "imbbop/sim/server_real.h"
+
 namespace imbbop {
 namespace {
 
@@ -98,8 +100,22 @@ bool SatisfiesCheck(ParamCheck check, double value) {
   return false;
 }
 
+namespace {
+
+// p's values as rcssserver runs with them: written to its server.conf and read back by its
+// configuration parser (ServerConfRoundTrip: player_size 0.3 becomes 0.30000000000000004; see
+// include/imbbop/sim/server_real.h and docs/rcssserver-rules.md §0.1)
+Params AsTheServerReadsThem(Params p) {
+  for (const ParamInfo& info : Params::Table()) {
+    p.*(info.member) = ServerConfRoundTrip(p.*(info.member));
+  }
+  return p;
+}
+
+}  // namespace
+
 Params Params::Rcss19() {
-  return Params{};
+  return AsTheServerReadsThem(Params{});
 }
 
 Params Params::Era1999() {
@@ -115,10 +131,15 @@ Params Params::Era1999() {
   p.min_dash_power = -100.0;  // backward dashes allowed (at twice the stamina cost)
   p.extra_stamina = 0.0;      // no dashing below zero stamina
   p.stamina_capacity = -1.0;  // no capacity limit
+  // rcssserver 5/6 had no penalty shoot-outs (penalty_shoot_outs and the pen_* options came in
+  // version 9) and no illegal defence (version 16): a final draw after the extra halves is
+  // time over, and illegal_defense_number stays 0 (off)
+  p.penalty_shoot_outs = 0.0;
+  p.illegal_defense_number = 0.0;
   p.noise_model = NoiseModel::kPerComponent;
   p.omni_dash = false;
   p.profile = "era1999";
-  return p;
+  return AsTheServerReadsThem(p);
 }
 
 Params Params::Profile(std::string_view name) {
@@ -164,6 +185,23 @@ void Params::Validate() const {
     if (!SatisfiesCheck(info.check, v)) {
       throw std::invalid_argument(Describe(info.name, v) + ": " +
                                   std::string(DescribeCheck(info.check)));
+    }
+  }
+  // the combinations the simulator does not simulate
+  if (keepaway != 0.0) {
+    throw std::invalid_argument(
+        "keepaway = 1: keepaway mode (rcssserver's KeepawayRef) is not simulated; use 0");
+  }
+  const std::pair<std::string_view, double> waits[] = {
+      {"pen_before_setup_wait", pen_before_setup_wait},
+      {"pen_setup_wait", pen_setup_wait},
+      {"pen_ready_wait", pen_ready_wait},
+      {"pen_taken_wait", pen_taken_wait}};
+  for (const auto& [name, v] : waits) {
+    if (v < 0.0) {
+      throw std::invalid_argument(Describe(name, v) +
+                                  ": must be >= 0 (rcssserver's PenaltyRef stalls on a negative "
+                                  "timer; not simulated)");
     }
   }
   // relations between values

@@ -37,7 +37,20 @@ constexpr std::array<std::string_view, static_cast<int>(PlayMode::kCount)> kName
     "foul_charge_r",
     "foul_push_l",
     "foul_push_r",
+    "penalty_setup_l",
+    "penalty_setup_r",
+    "penalty_ready_l",
+    "penalty_ready_r",
+    "penalty_taken_l",
+    "penalty_taken_r",
+    "penalty_miss_l",
+    "penalty_miss_r",
+    "penalty_score_l",
+    "penalty_score_r",
+    "illegal_defense_l",
+    "illegal_defense_r",
 };
+static_assert(!kNames.back().empty(), "a play mode without its name");
 
 }  // namespace
 
@@ -71,10 +84,17 @@ bool IsStoppage(PlayMode mode) {
     case PlayMode::kFoulChargeRight:
     case PlayMode::kFoulPushLeft:
     case PlayMode::kFoulPushRight:
+    case PlayMode::kIllegalDefenseLeft:  // Stadium::step's stoppage list (stadium.cpp:826)
+    case PlayMode::kIllegalDefenseRight:
       return true;
     default:
       return false;
   }
+}
+
+// Referee::isPenaltyShootOut (referee.cpp:359): the five penalty modes of either side
+bool IsPenaltyShootOut(PlayMode mode) {
+  return mode >= PlayMode::kPenaltySetupLeft && mode <= PlayMode::kPenaltyScoreRight;
 }
 
 bool KicksIgnored(PlayMode mode) {

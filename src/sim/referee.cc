@@ -1,7 +1,6 @@
 // The referee, as rcssserver 19's referees (src/referee.cpp) run it with default settings: the
 // Referee base class's placement helpers and awards, and the dispatch of every event to the
-// sub-referees in the server's order (referee.h lists them and their files). Penalties are a
-// later issue.
+// sub-referees in the server's order (referee.h lists them and their files).
 #include <algorithm>
 #include <cmath>
 
@@ -64,16 +63,19 @@ bool InPenaltyArea(const Params& params, Side side, Vec2 p) {
 // Referee::clearPlayersFromBall: side's players (all for kNeutral) out of a circle around
 // the ball, at rest
 void ClearPlayersFromBall(const Params& params, World& w, Side side) {
-  // a back pass's indirect free kick, and a foul in the fouling side's penalty area, clear to
-  // the goal area's length; the indirect kicks and the fouls let the defenders stand on their
-  // goal line (illegal defence, not simulated, also)
+  // illegal defence, a back pass's indirect free kick, and a foul in the fouling side's
+  // penalty area clear to the goal area's length (referee.cpp:677); the indirect kicks and the
+  // fouls let the defenders stand on their goal line
   const PlayMode pm = w.play_mode;
   const bool back_pass = pm == PlayMode::kBackPassLeft || pm == PlayMode::kBackPassRight;
+  const bool illegal_defense =
+      pm == PlayMode::kIllegalDefenseLeft || pm == PlayMode::kIllegalDefenseRight;
   const bool foul_l = pm == PlayMode::kFoulChargeLeft || pm == PlayMode::kFoulPushLeft;
   const bool foul_r = pm == PlayMode::kFoulChargeRight || pm == PlayMode::kFoulPushRight;
   const bool indirect = back_pass || foul_l || foul_r || pm == PlayMode::kIndirectFreeKickLeft ||
                         pm == PlayMode::kIndirectFreeKickRight;
-  const bool near_goal = back_pass || (foul_l && InPenaltyArea(params, Side::kLeft, w.ball.pos)) ||
+  const bool near_goal = illegal_defense || back_pass ||
+                         (foul_l && InPenaltyArea(params, Side::kLeft, w.ball.pos)) ||
                          (foul_r && InPenaltyArea(params, Side::kRight, w.ball.pos));
   const double clear = near_goal ? Params::kGoalAreaLength : Params::kKickOffClearDistance;
   const double max_x = kHalfLength + Params::kPitchMargin;
@@ -89,7 +91,7 @@ void ClearPlayersFromBall(const Params& params, World& w, Side side) {
       if (indirect && std::fabs(p.pos.x) >= kHalfLength) continue;
       if (p.pos.dist(ball) > r) continue;
       Vec2 d = p.pos - ball;
-      if (d == Vec2{}) d = Vec2::FromPolar(1.0, w.rng.Uniform(-kPi, kPi));
+      if (d == Vec2{}) d = {kEps, kEps};  // CArea::nearestEdge's direction for the centre
       Vec2 np = ball + d.with_length(r + 1e-5);
       if (ball_at_corner && std::fabs(np.x) > kHalfLength && std::fabs(np.y) > kHalfWidth) {
         np = ball - (np - ball);
@@ -138,7 +140,7 @@ void PlacePlayersInTheirField(const Params& params, World& w) {
     if (p.side != w.kick_off_side) {
       const double r = Params::kCenterCircleRadius + params.player_size;
       if (p.pos.r() <= r) {
-        Vec2 d = p.pos == Vec2{} ? Vec2{-s, 0.0} : p.pos;
+        const Vec2 d = p.pos == Vec2{} ? Vec2{kEps, kEps} : p.pos;  // CArea::nearestEdge
         p.pos = d.with_length(r);
       }
     }
@@ -151,7 +153,8 @@ void DropBall(const Params& params, World& w, Vec2 pos) {
   pos = MoveOutOfPenalty(Side::kNeutral, TruncateToPitch(pos));
   PlaceBall(params, w, PlayMode::kDropBall, Side::kNeutral, pos);
   PlacePlayersInField(w);
-  ChangePlayMode(params, w, PlayMode::kPlayOn);
+  // never play on in a penalty mode (referee.cpp:255)
+  if (!IsPenaltyShootOut(w.play_mode)) ChangePlayMode(params, w, PlayMode::kPlayOn);
 }
 
 // Referee::awardFreeKick
@@ -189,8 +192,9 @@ void AwardKickIn(const Params& params, World& w, Side side) {
 }
 
 // --- Stadium: every event goes to the sub-referees in the server's order (TimeRef,
-// BallStuckRef, OffsideRef, FreeKickRef, TouchRef, CatchRef, FoulRef; docs/rcssserver-rules.md
-// §4). A sub-referee that does not answer an event is left out of its list. ---
+// BallStuckRef, OffsideRef, FreeKickRef, TouchRef, CatchRef, FoulRef, IllegalDefenseRef,
+// PenaltyRef; docs/rcssserver-rules.md §4). A sub-referee that does not answer an event is
+// left out of its list. ---
 
 // Stadium::changePlayMode
 void ChangePlayMode(const Params& params, World& w, PlayMode mode) {
@@ -201,9 +205,13 @@ void ChangePlayMode(const Params& params, World& w, PlayMode mode) {
   touch_ref::PlayModeChange(params, w, mode);
   catch_ref::PlayModeChange(params, w, mode);
   foul_ref::PlayModeChange(params, w, mode);
-  // who takes the next set play
+  illegal_defense_ref::PlayModeChange(params, w, mode);
+  penalty_ref::PlayModeChange(params, w, mode);
+  // who takes the next set play (illegal_defense_l/r: the other team, stadium.cpp:1448)
   const Side taker = SetPlaySide(mode);
   if (taker != Side::kNeutral) w.kick_off_side = taker;
+  if (mode == PlayMode::kIllegalDefenseLeft) w.kick_off_side = Side::kRight;
+  if (mode == PlayMode::kIllegalDefenseRight) w.kick_off_side = Side::kLeft;
   if (mode == PlayMode::kDropBall) w.kick_off_side = Side::kNeutral;
 }
 
@@ -213,7 +221,13 @@ void PlaceBall(const Params& params, World& w, PlayMode mode, Side side, Vec2 po
   w.ball.vel = {};
   w.ball.accel = {};
   w.kick_off_side = side;
-  if (mode != PlayMode::kNull) ChangePlayMode(params, w, mode);
+  if (mode == PlayMode::kNull) return;
+  // never play_on or drop_ball in a penalty mode (stadium.cpp:1362)
+  if (IsPenaltyShootOut(w.play_mode) &&
+      (mode == PlayMode::kPlayOn || mode == PlayMode::kDropBall)) {
+    return;
+  }
+  ChangePlayMode(params, w, mode);
 }
 
 // Stadium::collisions' and ballCaught's referee call. imbbop, not the server: when FreeKickRef
@@ -227,13 +241,17 @@ void RefereeBallTouched(const Params& params, World& w, int slot) {
 }
 
 // Stadium::kickTaken's referee call; the same early end as RefereeBallTouched.
+// IllegalDefenseRef is always told (as in the server): it reads and writes only its own memory,
+// so telling it first is telling it at its place.
 void RefereeKickTaken(const Params& params, World& w, int slot, Events*) {
   const double accel = w.ball.accel.r();
+  illegal_defense_ref::KickTaken(params, w, slot, accel);
   offside_ref::KickTaken(params, w, slot, accel);
-  if (!free_kick_ref::KickTaken(params, w, slot, accel)) return;
+  if (!free_kick_ref::KickTaken(params, w, slot, accel)) return;  // never in a penalty mode
   touch_ref::KickTaken(params, w, slot, accel);
   catch_ref::KickTaken(params, w, slot, accel);
   // FoulRef: a kick is no foul
+  penalty_ref::KickTaken(params, w, slot, accel);
 }
 
 // Stadium::tackleTaken's referee call: every sub-referee but FoulRef answers it as a kick; all
@@ -245,6 +263,8 @@ void RefereeTackleTaken(const Params& params, World& w, int slot, double accel, 
   touch_ref::KickTaken(params, w, slot, accel);
   catch_ref::KickTaken(params, w, slot, accel);
   foul_ref::TackleTaken(params, w, slot, foul, forced);
+  illegal_defense_ref::KickTaken(params, w, slot, accel);
+  penalty_ref::TackleTaken(params, w, slot, accel, foul, forced);
 }
 
 bool Draw(Rng& rng, double p, int forced) {
@@ -263,9 +283,18 @@ void RefereeBallCaught(const Params& params, World& w, int slot, Events* events)
   Collisions(params, w);
   RefereeBallTouched(params, w, slot);
   catch_ref::BallCaught(params, w, slot);
+  penalty_ref::BallCaught(params, w, slot);
   if (w.play_mode == PlayMode::kFreeKickLeft || w.play_mode == PlayMode::kFreeKickRight) {
     w.ball_catcher = slot;
   }
+}
+
+// Stadium::ballPunched's referee call: the touch, then PenaltyRef's ballPunched (= ballCaught).
+// CatchRef::ballPunched (referee.cpp:2534: the handling and back-pass checks of a punch) is
+// not simulated yet; the default catch_probability 1 never punches.
+void RefereeBallPunched(const Params& params, World& w, int slot) {
+  RefereeBallTouched(params, w, slot);
+  penalty_ref::BallCaught(params, w, slot);
 }
 
 // Stadium::step's "all referees analyse"
@@ -277,6 +306,9 @@ void RefereeAnalyse(const Params& params, World& w, Events& ev) {
   touch_ref::Analyse(params, w, ev);
   catch_ref::Analyse(params, w, ev);
   foul_ref::Analyse(params, w, ev);
+  illegal_defense_ref::Analyse(params, w, ev);
+  // KeepawayRef: keepaway is refused (Params::Validate)
+  penalty_ref::Analyse(params, w, ev);
   ev.mode_after = w.play_mode;
 }
 

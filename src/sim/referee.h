@@ -1,7 +1,8 @@
 // The referee's insides, shared by its files (not installed). As in rcssserver, the referee is
 // a list of sub-referees, each with its own memory (a part of RefereeState, world.h) and its own
 // answer to each event; referee.cc calls them in the server's order (docs/rcssserver-rules.md
-// §4): TimeRef, BallStuckRef, OffsideRef, FreeKickRef, TouchRef, CatchRef, FoulRef.
+// §4): TimeRef, BallStuckRef, OffsideRef, FreeKickRef, TouchRef, CatchRef, FoulRef,
+// IllegalDefenseRef, (KeepawayRef: not simulated, keepaway is refused), PenaltyRef.
 //
 //   sub-referee   file                    what it decides
 //   TimeRef       referee_time.cc         half time, time over
@@ -11,6 +12,9 @@
 //   TouchRef      referee_touch.cc        the last toucher, goals, ball out of play
 //   CatchRef      referee_catch.cc        catches, catch faults, back passes
 //   FoulRef       referee_foul.cc         fouls in tackles, cards, the foul's stoppage
+//   IllegalDefenseRef referee_illegal_defense.cc  too many defenders near their goal (off by
+//                                         default: illegal_defense_number 0)
+//   PenaltyRef    referee_penalty.cc      the penalty shoot-out after a final draw
 //
 // A new sub-referee, say TimeRef, plugs in with
 //   1. its memory: `struct TimeRefState {...};` in world.h, and a `TimeRefState time;` member of
@@ -159,5 +163,39 @@ void PlayModeChange(const Params& params, World& world, PlayMode mode);
 void TackleTaken(const Params& params, World& world, int slot, bool foul,
                  const ForcedDraws* forced);
 }  // namespace foul_ref
+
+namespace illegal_defense_ref {  // referee_illegal_defense.cc
+// The count of defenders in their area in play_on, the call, the stoppage and its free kick.
+void Analyse(const Params& params, World& world, Events& events);
+// The illegal_defense_l/r stoppage starts its wait.
+void PlayModeChange(const Params& params, World& world, PlayMode mode);
+// slot kicked or tackled the ball: the last kicker's team (kNeutral after both in a cycle).
+void KickTaken(const Params& params, World& world, int slot, double accel);
+}  // namespace illegal_defense_ref
+
+namespace penalty_ref {  // referee_penalty.cc
+// Starts the shoot-out after a final draw; the penalty modes' timers, placements and fouls.
+void Analyse(const Params& params, World& world, Events& events);
+// A penalty mode starts its timer (pen_*_wait).
+void PlayModeChange(const Params& params, World& world, PlayMode mode);
+// slot kicked the ball: the penalty's start, or a foul (a kick in setup, a second taker, ...).
+void KickTaken(const Params& params, World& world, int slot, double accel);
+// slot's tackle took the ball: a foul the referee sees is a penalty foul, else a kick.
+void TackleTaken(const Params& params, World& world, int slot, double accel, bool foul,
+                 const ForcedDraws* forced);
+// Goalie slot caught (or punched) the ball: a save, or a foul; the ball stops.
+void BallCaught(const Params& params, World& world, int slot);
+}  // namespace penalty_ref
+
+// What Referee::checkFoul saw in a tackle.
+struct FoulCheck {
+  bool charge = false;  // a foul
+  bool yellow = false;  // a yellow card
+  bool red = false;     // a red card
+};
+// Referee::checkFoul for slot's tackle (foul: intentional), with its side effects (the fouled
+// opponents frozen for foul_cycles) and draws (forced may be nullptr); referee_penalty.cc.
+FoulCheck CheckFoul(const Params& params, World& world, int slot, bool foul,
+                    const ForcedDraws* forced);
 
 }  // namespace imbbop::detail

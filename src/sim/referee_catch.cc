@@ -61,6 +61,7 @@ void KickTaken(const Params&, World& w, int slot, double /*accel*/) {
 }
 
 void BallCaught(const Params& params, World& w, int slot) {
+  if (IsPenaltyShootOut(w.play_mode)) return;  // referee.cpp:2480
   CatchRefState& r = w.referee.catch_;
   const Player& g = w.players[slot];
   // the handling check, then the back-pass rule
@@ -87,6 +88,7 @@ void Analyse(const Params& params, World& w, Events&) {
   CatchRefState& r = w.referee.catch_;
   r.touched = {false, false};
   const PlayMode cm = w.play_mode;
+  if (IsPenaltyShootOut(cm)) return;  // referee.cpp:2590
   if (cm == PlayMode::kBackPassLeft || cm == PlayMode::kBackPassRight ||
       cm == PlayMode::kCatchFaultLeft || cm == PlayMode::kCatchFaultRight) {
     const Side faulty = (cm == PlayMode::kBackPassLeft || cm == PlayMode::kCatchFaultLeft)

@@ -53,6 +53,7 @@ void CallFoul(const Params& params, World& w, int slot) {
 }  // namespace
 
 void TackleTaken(const Params& params, World& w, int slot, bool foul, const ForcedDraws* forced) {
+  if (IsPenaltyShootOut(w.play_mode)) return;  // referee.cpp:2758
   const int f_foul = forced != nullptr ? forced->foul : -1;
   const int f_red = forced != nullptr ? forced->red : -1;
   const Player& tackler = w.players[slot];
@@ -110,6 +111,7 @@ void TackleTaken(const Params& params, World& w, int slot, bool foul, const Forc
 
 void Analyse(const Params& params, World& w, Events&) {
   const PlayMode pm = w.play_mode;
+  if (IsPenaltyShootOut(pm)) return;  // referee.cpp:2793
   Side fouler = Side::kNeutral;
   if (pm == PlayMode::kFoulChargeLeft || pm == PlayMode::kFoulPushLeft) fouler = Side::kLeft;
   if (pm == PlayMode::kFoulChargeRight || pm == PlayMode::kFoulPushRight) fouler = Side::kRight;

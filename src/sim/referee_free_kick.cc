@@ -99,6 +99,7 @@ bool BallTouched(const Params& params, World& w, int slot) {
 }
 
 bool KickTaken(const Params& params, World& w, int slot, double /*accel*/) {
+  if (IsPenaltyShootOut(w.play_mode)) return true;  // referee.cpp:1588
   FreeKickRefState& r = w.referee.free_kick;
   const Player& p = w.players[slot];
   const PlayMode m = w.play_mode;
@@ -130,6 +131,7 @@ bool KickTaken(const Params& params, World& w, int slot, double /*accel*/) {
 void Analyse(const Params& params, World& w, Events&) {
   FreeKickRefState& r = w.referee.free_kick;
   const PlayMode pm = w.play_mode;
+  if (IsPenaltyShootOut(pm)) return;  // referee.cpp:1732
   if (pm == PlayMode::kFreeKickFaultLeft || pm == PlayMode::kFreeKickFaultRight) {
     const Side faulty = pm == PlayMode::kFreeKickFaultLeft ? Side::kLeft : Side::kRight;
     ++r.fault_counter;

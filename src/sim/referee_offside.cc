@@ -24,6 +24,7 @@ constexpr double kOffsideClearRadius = 2.5;
 
 // OffsideRef::callOffside: the stoppage at r.offside_pos for the last kicker's opponents.
 void CallOffside(const Params& params, World& w) {
+  if (IsPenaltyShootOut(w.play_mode)) return;  // referee.cpp:1269
   OffsideRefState& r = w.referee.offside;
   if (r.last_kicker_side == Side::kNeutral) return;
   const Vec2 spot = r.offside_pos;
@@ -163,6 +164,7 @@ void SetOffsideMark(const Params& params, World& w, int slot, double accel) {
 
 void Analyse(const Params& params, World& w, Events&) {
   if (params.use_offside == 0.0) return;
+  if (IsPenaltyShootOut(w.play_mode)) return;  // referee.cpp:1026
   const PlayMode m = w.play_mode;
   if (m == PlayMode::kBeforeKickOff || IsKickOff(m)) {
     if (params.forbid_kick_off_offside != 0.0) PlacePlayersInTheirField(params, w);

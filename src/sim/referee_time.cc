@@ -1,9 +1,8 @@
 // TimeRef (rcssserver src/referee.cpp TimeRef::analyse, src/stadium.cpp Stadium::callHalfTime):
 // half time after each half_time of play time, the extra halves after a draw, time over after
 // the normal (and extra) halves. Memory: TimeRefState. The kick-off of the next half is the
-// trainer's (start), Stadium::kickOff (TrainerStart in step.cc). Penalty shoot-outs are not
-// simulated: a draw at the end with penalty_shoot_outs on waits, as the server's TimeRef does
-// for its PenaltyRef.
+// trainer's (start), Stadium::kickOff (TrainerStart in step.cc). A draw at the end with
+// penalty_shoot_outs on is left to PenaltyRef (referee_penalty.cc), as in the server.
 #include <algorithm>
 #include <cmath>
 
@@ -70,7 +69,7 @@ void Analyse(const Params& params, World& w, Events&) {
   const int maximum = normal + extra * static_cast<int>(params.nr_extra_halfs);
   const bool level = w.score[0] == w.score[1];
   if (w.time >= maximum) {
-    if (params.penalty_shoot_outs != 0.0 && level) return;  // PenaltyRef's (not simulated)
+    if (params.penalty_shoot_outs != 0.0 && level) return;  // PenaltyRef's (referee.cpp:520)
     TimeUp(params, w);
     return;
   }

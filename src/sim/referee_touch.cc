@@ -75,6 +75,7 @@ void RecordTouch(const Params& params, World& w, int slot, double accel) {
 
 // TouchRef::analyseImpl
 void AnalyseImpl(const Params& params, World& w, Events& ev) {
+  if (IsPenaltyShootOut(w.play_mode)) return;  // referee.cpp:2097
   TouchRefState& r = w.referee.touch;
   if (w.play_mode == PlayMode::kAfterGoalLeft || w.play_mode == PlayMode::kAfterGoalRight) {
     if (++r.after_goal_time > kAfterGoalWait) {
@@ -118,10 +119,9 @@ void Analyse(const Params& params, World& w, Events& ev) {
 
 void PlayModeChange(const Params&, World& w, PlayMode mode) {
   TouchRefState& r = w.referee.touch;
-  if (mode != PlayMode::kPlayOn) {
-    r.last_toucher = -1;
-    r.last_touch_time = -1;
-  }
+  // the toucher is forgotten, not the touch's time and push (TouchRef::playModeChange): a
+  // weaker touch later in the same cycle does not become the last toucher
+  if (mode != PlayMode::kPlayOn) r.last_toucher = -1;
   // an indirect free kick starts the indirect mode; any other stop but a drop ball ends it
   if (mode == PlayMode::kIndirectFreeKickLeft || mode == PlayMode::kIndirectFreeKickRight) {
     r.last_indirect_kicker = -1;

@@ -2,7 +2,9 @@
 #include "imbbop/sim/step.h"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 #include "imbbop/sim/formulas.h"
 #include "imbbop/sim/params.h"
@@ -18,8 +20,9 @@ double Clamp(double v, double lo, double hi) {
   return std::min(std::max(v, lo), hi);
 }
 
-// movement noise (MPObject::noise): polar in rcssserver >= 8, per component in 1999
-Vec2 Noise(const Params& params, Rng& rng, double rand, Vec2 vel) {
+// movement noise (MPObject::noise): polar in rcssserver >= 8, per component in 1999; inlined
+// into the per-object moves, which call it for every object every cycle
+[[gnu::always_inline]] inline Vec2 Noise(const Params& params, Rng& rng, double rand, Vec2 vel) {
   if (rand <= 0.0) return {};
   const double max_rnd = rand * vel.r();
   if (params.noise_model == NoiseModel::kPerComponent) {
@@ -183,8 +186,21 @@ void TurnOnly(Player& p) {
   p.accel = {};
 }
 
+// what the legs' dashes of a step share, computed once
+struct DashRule {
+  double forward_rate;     // rcss::DashDirRate(params, 0): the direction rate of most dashes
+  double slowness[2][2];   // [y < 0][left]: the top half's slowness for the side, else 1
+  double two_player_size;  // m, 2 player_size
+
+  explicit DashRule(const Params& params)
+      : forward_rate(rcss::DashDirRate(params, 0.0)),
+        slowness{{1.0, 1.0},
+                 {params.slowness_on_top_for_right_team, params.slowness_on_top_for_left_team}},
+        two_player_size(2.0 * params.player_size) {}
+};
+
 // the legs' dash (Leg::dash), turned into the player's acceleration and stamina use
-void ApplyPendingDash(const Params& params, Rng& rng, Player& p) {
+void ApplyPendingDash(const Params& params, const DashRule& rule, Rng& rng, Player& p) {
   if (!p.dash_pending) return;
   p.dash_pending = false;
   const double power = p.dash_power;
@@ -192,15 +208,14 @@ void ApplyPendingDash(const Params& params, Rng& rng, Player& p) {
   double dir = p.dash_dir;
   double dir_rate = 1.0;
   if (params.omni_dash) {
-    // the rate of the clipped, stepped direction (the traces show a sent 200 acts as 180)
-    dir_rate = rcss::DashDirRate(params, dir);
+    // the rate of the clipped, stepped direction (the traces show a sent 200 acts as 180);
+    // DashDirRate depends on |dir| only, so -0 has the forward rate too
+    dir_rate = dir == 0.0 ? rule.forward_rate : rcss::DashDirRate(params, dir);
   } else {
     dir = 0.0;
   }
-  const double slowness = p.pos.y < 0.0
-                              ? (p.side == Side::kLeft ? params.slowness_on_top_for_left_team
-                                                       : params.slowness_on_top_for_right_team)
-                              : 1.0;
+  // read without a branch: which half a player is in changes unpredictably
+  const double slowness = rule.slowness[p.pos.y < 0.0][p.side == Side::kLeft];
   // two legs (v19): each costs half; when stamina cannot pay, the total is capped and split
   // again, the right leg's share computed with the left's already-updated share in the
   // denominator (a server quirk: the shares then sum to more than was paid)
@@ -219,12 +234,13 @@ void ApplyPendingDash(const Params& params, Rng& rng, Player& p) {
     return pw < 0.0 ? u * -mag : u * mag;
   };
   const Vec2 a_left = leg_accel(c_left);
-  const Vec2 a_right = leg_accel(c_right);
+  // equal shares (stamina enough for both legs) give the same acceleration
+  const Vec2 a_right = c_right == c_left ? a_left : leg_accel(c_right);
   const Vec2 v_left = p.vel + a_left;
   const Vec2 v_right = p.vel + a_right;
   p.accel += (v_left + v_right) * 0.5 - p.vel;
   // unequal legs turn the player (omega in rad)
-  const double omega = (v_left.dot(e) - v_right.dot(e)) / (2.0 * params.player_size);
+  const double omega = (v_left.dot(e) - v_right.dot(e)) / rule.two_player_size;
   if (omega != 0.0) {
     const double noise =
         params.player_rand > 0.0 ? rng.Uniform(-params.player_rand, params.player_rand) : 0.0;
@@ -233,27 +249,51 @@ void ApplyPendingDash(const Params& params, Rng& rng, Player& p) {
   p.stamina = std::max(0.0, p.stamina - total);
 }
 
+// Player::updateStamina and updateCapacity's parameters, read once per step: as locals they
+// stay in registers (the players' stores could alias params for the compiler)
+struct StaminaRule {
+  double recover_dec_thr, recover_min, recover_dec;  // recover_dec_thr in stamina units
+  double effort_dec_thr, effort_min, effort_dec;     // thresholds in stamina units
+  double effort_inc_thr, effort_init, effort_inc;
+  double stamina_inc_max, stamina_max;
+  bool capacity;  // stamina_capacity >= 0
+
+  explicit StaminaRule(const Params& params)
+      : recover_dec_thr(params.recover_dec_thr * params.stamina_max),
+        recover_min(params.recover_min),
+        recover_dec(params.recover_dec),
+        effort_dec_thr(params.effort_dec_thr * params.stamina_max),
+        effort_min(params.effort_min),
+        effort_dec(params.effort_dec),
+        effort_inc_thr(params.effort_inc_thr * params.stamina_max),
+        effort_init(params.effort_init),
+        effort_inc(params.effort_inc),
+        stamina_inc_max(params.stamina_inc_max),
+        stamina_max(params.stamina_max),
+        capacity(params.stamina_capacity >= 0.0) {}
+};
+
 // Player::updateStamina and updateCapacity
-void UpdateStamina(const Params& params, Player& p) {
-  if (p.stamina <= params.recover_dec_thr * params.stamina_max) {
-    if (p.recovery > params.recover_min) p.recovery -= params.recover_dec;
-    if (p.recovery < params.recover_min) p.recovery = params.recover_min;
+void UpdateStamina(const StaminaRule& r, Player& p) {
+  if (p.stamina <= r.recover_dec_thr) {
+    if (p.recovery > r.recover_min) p.recovery -= r.recover_dec;
+    if (p.recovery < r.recover_min) p.recovery = r.recover_min;
   }
-  if (p.stamina <= params.effort_dec_thr * params.stamina_max) {
-    if (p.effort > params.effort_min) p.effort -= params.effort_dec;
-    if (p.effort < params.effort_min) p.effort = params.effort_min;
+  if (p.stamina <= r.effort_dec_thr) {
+    if (p.effort > r.effort_min) p.effort -= r.effort_dec;
+    if (p.effort < r.effort_min) p.effort = r.effort_min;
   }
-  if (p.stamina >= params.effort_inc_thr * params.stamina_max) {
-    if (p.effort < params.effort_init) {
-      p.effort += params.effort_inc;
-      if (p.effort > params.effort_init) p.effort = params.effort_init;
+  if (p.stamina >= r.effort_inc_thr) {
+    if (p.effort < r.effort_init) {
+      p.effort += r.effort_inc;
+      if (p.effort > r.effort_init) p.effort = r.effort_init;
     }
   }
-  double inc = std::min(p.recovery * params.stamina_inc_max, params.stamina_max - p.stamina);
-  if (params.stamina_capacity >= 0.0 && inc > p.capacity) inc = p.capacity;
+  double inc = std::min(p.recovery * r.stamina_inc_max, r.stamina_max - p.stamina);
+  if (r.capacity && inc > p.capacity) inc = p.capacity;
   p.stamina += inc;
-  if (p.stamina > params.stamina_max) p.stamina = params.stamina_max;
-  if (params.stamina_capacity >= 0.0) {
+  if (p.stamina > r.stamina_max) p.stamina = r.stamina_max;
+  if (r.capacity) {
     p.capacity -= inc;
     if (p.capacity < 0.0) p.capacity = 0.0;
   }
@@ -302,9 +342,80 @@ void CollisionPos(Rng& rng, Vec2 apos, double asize, Vec2 bpos, double bsize, Ve
   }
 }
 
+namespace {
+
+// player pairs
+constexpr int kMaxPairs = kMaxPlayers * (kMaxPlayers - 1) / 2;
+
+// The pair search of Collisions. Only pairs in the same or neighbouring columns (x bands of
+// width max(1, 1.001 pp) m) are tested: two columns apart, |dx| > pp, so dx * dx + dy * dy >=
+// pp * pp in floating point too (rounding is monotonic; the margin covers the columns' rounding
+// for |x| <= 2e6 m). Other positions (far, infinite, NaN) fall back to testing every pair.
+struct PairSearch {
+  static constexpr int kColumns = 128;  // the pitch and its margins (115 m) at 1 m a column
+  double per_m;                         // columns per m
+  double pp2;                           // squared collision distance
+  std::array<double, kMaxPlayers> px, py;
+  std::array<int, kMaxPlayers> col;                // column + 1 of on[k]
+  std::array<std::uint32_t, kColumns + 2> in_col;  // bit k set: on[k] in the column (valid in
+                                                   // the columns next to a player's)
+  bool near = true;                                // |x| + |y| <= 2e6 m for every player
+
+  explicit PairSearch(double pp) : per_m(1.0 / std::max(1.0, pp * 1.001)), pp2(pp * pp) {}
+
+  // Enters the players on[0..n) at their positions.
+  void Build(const World& w, const std::array<int, kMaxPlayers>& on, int n) {
+    near = true;
+    if (n >= 12) {
+      in_col.fill(0);
+      for (int k = 0; k < n; ++k) {
+        Enter(k, w.players[on[k]].pos);
+        in_col[col[k]] |= std::uint32_t{1} << k;
+      }
+      return;
+    }
+    // few players: only the columns Pairs reads are cleared
+    for (int k = 0; k < n; ++k) {
+      Enter(k, w.players[on[k]].pos);
+      in_col[col[k] - 1] = in_col[col[k]] = in_col[col[k] + 1] = 0;
+    }
+    for (int k = 0; k < n; ++k) in_col[col[k]] |= std::uint32_t{1} << k;
+  }
+  void Enter(int k, Vec2 q) {
+    px[k] = q.x;
+    py[k] = q.y;
+    near &= std::fabs(q.x) + std::fabs(q.y) <= 2.0e6;  // false for an infinity or a NaN
+    // max before min: a NaN becomes column 0 instead of an undefined conversion
+    const double c = std::min(kColumns - 1.0, std::max(0.0, q.x * per_m + kColumns / 2));
+    col[k] = static_cast<int>(c) + 1;
+  }
+  // The pairs (ka, kb), ka < kb < n, that collide (their dist2 not at least pp * pp), as
+  // ka * kMaxPlayers + kb in increasing order: those the loop over every pair collides, in its
+  // order.
+  int Pairs(int n, std::array<int, kMaxPairs>& pairs) const {
+    int n_pairs = 0;
+    for (int ka = 0; ka + 1 < n; ++ka) {
+      const int c = col[ka];
+      std::uint32_t cand = near ? in_col[c - 1] | in_col[c] | in_col[c + 1] : ~std::uint32_t{0};
+      cand &= ~std::uint32_t{0} << (ka + 1);  // kb > ka
+      for (; cand != 0; cand &= cand - 1) {
+        const int kb = std::countr_zero(cand);
+        if (kb >= n) break;
+        const double dx = px[ka] - px[kb];
+        const double dy = py[ka] - py[kb];
+        if (dx * dx + dy * dy >= pp2) continue;
+        pairs[n_pairs++] = ka * kMaxPlayers + kb;
+      }
+    }
+    return n_pairs;
+  }
+};
+
+}  // namespace
+
 void Collisions(const Params& params, World& w) {
-  // accumulated collision positions (MPObject::collide / moveToCollisionPos)
-  // trivially constructible, so that only the enabled slots' entries are ever written
+  // accumulated collision positions (MPObject::collide / moveToCollisionPos), by index into on;
+  // trivially constructible, so that only the enabled players' entries are ever written
   struct Acc {
     double x, y;
     int count;
@@ -320,80 +431,111 @@ void Collisions(const Params& params, World& w) {
   Acc ball_acc{0.0, 0.0, 0, false};
   std::array<Acc, kMaxPlayers> acc;
   const double bp = params.ball_size + params.player_size;
-  const double pp = 2.0 * params.player_size;
-  // the enabled slots, in slot order (the pair loop below then costs nothing for empty slots)
+  const double bp2 = bp * bp;
+  PairSearch search(2.0 * params.player_size);
+  std::array<int, kMaxPairs> pairs;
+  // the enabled slots, in slot order (the searches below then cost nothing for empty slots);
+  // first_touch: the first whose player touches the ball
   std::array<int, kMaxPlayers> on;
   int n_on = 0;
+  int first_touch = -1;
   for (int i = 0; i < kMaxPlayers; ++i) {
-    if (w.players[i].enabled) {
-      on[n_on++] = i;
-      acc[i] = {0.0, 0.0, 0, false};
+    const Player& p = w.players[i];
+    if (!p.enabled) continue;
+    if (first_touch < 0 && i != w.ball_catcher && !(w.ball.pos.dist2(p.pos) >= bp2)) {
+      first_touch = n_on;
     }
+    on[n_on++] = i;
   }
-  bool col = false;
+  // the sums, cleared at the first contact (most calls have none) and after each pass that
+  // moved something (the others end the loop)
+  bool contact = false;
+  auto start_sums = [&] {
+    if (contact) return;
+    for (int k = 0; k < n_on; ++k) acc[k] = {0.0, 0.0, 0, false};
+    contact = true;
+  };
   int max_loop = 10;
-  do {
-    col = false;
-    ball_acc.x = ball_acc.y = 0.0;
-    ball_acc.count = 0;
-    for (int k = 0; k < n_on; ++k) {
-      acc[on[k]].x = acc[on[k]].y = 0.0;
-      acc[on[k]].count = 0;
-    }
-    for (int k = 0; k < n_on; ++k) {
-      const int i = on[k];
-      Player& p = w.players[i];
-      if (i == w.ball_catcher) continue;
-      if (w.ball.pos.dist2(p.pos) >= bp * bp) continue;
-      col = true;
-      p.collided_ball = true;
-      RefereeBallTouched(params, w, i);
-      if (w.play_mode == PlayMode::kPlayOn) {
-        Vec2 bpos, ppos;
-        CollisionPos<Ball, Player>(w.rng, w.ball.pos, params.ball_size, p.pos, params.player_size,
-                                   bpos, ppos);
-        ball_acc.Add(bpos);
-        acc[i].Add(ppos);
-      } else {
-        // outside play_on the ball stays and the player is pushed off it
-        Vec2 b2p;
-        if (w.ball.pos == p.pos) {
-          b2p = Vec2::FromPolar(bp + kEps, w.rng.Uniform(-kPi, kPi));
-        } else {
-          b2p = (p.pos - w.ball.pos).with_length(bp + kEps);
-        }
-        ball_acc.Add(w.ball.pos);
-        acc[i].Add(w.ball.pos + b2p);
-      }
-    }
-    for (int ka = 0; ka + 1 < n_on; ++ka) {
-      const int i = on[ka];
-      Player& a = w.players[i];
-      for (int kb = ka + 1; kb < n_on; ++kb) {
-        const int j = on[kb];
-        Player& b = w.players[j];
-        if (a.pos.dist2(b.pos) >= pp * pp) continue;
+  for (;;) {
+    bool col = false;
+    if (first_touch >= 0) {
+      start_sums();
+      // the players before first_touch do not touch the ball; from it on, the referee's calls
+      // may move the ball and the players
+      for (int k = first_touch; k < n_on; ++k) {
+        const int i = on[k];
+        Player& p = w.players[i];
+        if (i == w.ball_catcher) continue;
+        if (w.ball.pos.dist2(p.pos) >= bp2) continue;
         col = true;
-        a.collided_player = b.collided_player = true;
-        Vec2 apos, bpos;
-        CollisionPos<Player, Player>(w.rng, a.pos, params.player_size, b.pos, params.player_size,
-                                     apos, bpos);
-        acc[i].Add(apos);
-        acc[j].Add(bpos);
+        p.collided_ball = true;
+        RefereeBallTouched(params, w, i);
+        if (w.play_mode == PlayMode::kPlayOn) {
+          Vec2 bpos, ppos;
+          CollisionPos<Ball, Player>(w.rng, w.ball.pos, params.ball_size, p.pos, params.player_size,
+                                     bpos, ppos);
+          ball_acc.Add(bpos);
+          acc[k].Add(ppos);
+        } else {
+          // outside play_on the ball stays and the player is pushed off it
+          Vec2 b2p;
+          if (w.ball.pos == p.pos) {
+            b2p = Vec2::FromPolar(bp + kEps, w.rng.Uniform(-kPi, kPi));
+          } else {
+            b2p = (p.pos - w.ball.pos).with_length(bp + kEps);
+          }
+          ball_acc.Add(w.ball.pos);
+          acc[k].Add(w.ball.pos + b2p);
+        }
       }
+    }
+    // the player pairs that collide, in the order of the loop over every pair (ka < kb), from
+    // the positions after the ball's loop (whose referee calls may move players)
+    int n_pairs = 0;
+    if (n_on >= 2) {
+      search.Build(w, on, n_on);
+      n_pairs = search.Pairs(n_on, pairs);
+    }
+    if (n_pairs > 0) start_sums();
+    for (int q = 0; q < n_pairs; ++q) {
+      const int ka = pairs[q] / kMaxPlayers;
+      const int kb = pairs[q] % kMaxPlayers;
+      Player& a = w.players[on[ka]];
+      Player& b = w.players[on[kb]];
+      col = true;
+      a.collided_player = b.collided_player = true;
+      Vec2 apos, bpos;
+      CollisionPos<Player, Player>(w.rng, a.pos, params.player_size, b.pos, params.player_size,
+                                   apos, bpos);
+      acc[ka].Add(apos);
+      acc[kb].Add(bpos);
     }
     if (!col) break;
     if (ball_acc.count > 0) w.ball.pos = ball_acc.Mean();
+    ball_acc.x = ball_acc.y = 0.0;
+    ball_acc.count = 0;
     for (int k = 0; k < n_on; ++k) {
-      const int i = on[k];
-      if (acc[i].count > 0) w.players[i].pos = acc[i].Mean();
+      if (acc[k].count == 0) continue;
+      w.players[on[k]].pos = acc[k].Mean();
+      acc[k].x = acc[k].y = 0.0;
+      acc[k].count = 0;
     }
-    --max_loop;
-  } while (max_loop > 0);
+    if (--max_loop <= 0) break;
+    // the next pass's first player on the ball
+    first_touch = -1;
+    for (int k = 0; k < n_on; ++k) {
+      const Player& p = w.players[on[k]];
+      if (on[k] != w.ball_catcher && !(w.ball.pos.dist2(p.pos) >= bp2)) {
+        first_touch = k;
+        break;
+      }
+    }
+  }
   // every collided object bounces back (MPObject::updateCollisionVel)
+  if (!contact) return;
   if (ball_acc.collided) w.ball.vel *= -0.1;
   for (int k = 0; k < n_on; ++k) {
-    if (acc[on[k]].collided) w.players[on[k]].vel *= -0.1;
+    if (acc[k].collided) w.players[on[k]].vel *= -0.1;
   }
 }
 
@@ -402,7 +544,9 @@ void PlacePlayersInField(World& w) {
   const double hy = Params::kPitchWidth * 0.5 + Params::kPitchMargin;
   for (Player& p : w.players) {
     if (!p.enabled) continue;
-    if (p.pos.x >= -hx && p.pos.x <= hx && p.pos.y >= -hy && p.pos.y <= hy) continue;
+    // within the area (|x| <= hx and |y| <= hy; false for a NaN, as the four comparisons), in
+    // one test: the players are inside nearly always
+    if ((std::fabs(p.pos.x) <= hx) & (std::fabs(p.pos.y) <= hy)) continue;
     // RArea::nearestEdge: to the nearer pair of edges, clamped along the other axis
     const double dx = std::min(std::fabs(p.pos.x + hx), std::fabs(p.pos.x - hx));
     const double dy = std::min(std::fabs(p.pos.y + hy), std::fabs(p.pos.y - hy));
@@ -438,6 +582,8 @@ bool TackleIgnored(PlayMode m) {
     case PlayMode::kAfterGoalRight:
     case PlayMode::kOffsideLeft:
     case PlayMode::kOffsideRight:
+    case PlayMode::kIllegalDefenseLeft:  // player.cpp:2132
+    case PlayMode::kIllegalDefenseRight:
     case PlayMode::kFoulChargeLeft:
     case PlayMode::kFoulChargeRight:
     case PlayMode::kFoulPushLeft:
@@ -582,7 +728,10 @@ bool ApplyBody(const Params& params, World& w, int slot, const BodyCommand& cmd,
     case BodyCommand::Kind::kCatch: {
       // Player::goalieCatch
       p.command_done = true;
-      if (!p.goalie || p.catch_ban > 0 || w.play_mode != PlayMode::kPlayOn) return true;
+      if (!p.goalie || p.catch_ban > 0 ||
+          (w.play_mode != PlayMode::kPlayOn && !IsPenaltyShootOut(w.play_mode))) {
+        return true;  // player.cpp:1538: play_on and the penalty modes only
+      }
       p.catch_ban = static_cast<int>(params.catch_ban_cycle);
       const double catch_angle =
           p.body_rad + Deg2Rad(Clamp(cmd.a, params.min_catch_angle, params.max_catch_angle));
@@ -604,7 +753,7 @@ bool ApplyBody(const Params& params, World& w, int slot, const BodyCommand& cmd,
         v.x = -v.x;
         v = v.rotated(catch_angle);
         w.ball.accel += v - w.ball.vel;
-        detail::RefereeBallTouched(params, w, slot);
+        detail::RefereeBallPunched(params, w, slot);
         ++p.counts.catch_;
         p.goalie_moves = 0;
       }
@@ -703,9 +852,10 @@ Events Step(const Params& params, World& w) {
     if (p.enabled) on[n_on++] = &p;
   }
   // the legs' dashes become accelerations; this cycle's command flags are cleared
+  const DashRule dash_rule(params);
   for (int k = 0; k < n_on; ++k) {
     Player& p = *on[k];
-    ApplyPendingDash(params, w.rng, p);
+    ApplyPendingDash(params, dash_rule, w.rng, p);
     p.kicked = p.kick_issued;
     p.kick_issued = false;
     // Player::resetCommandFlags: a tackle's or a foul's ban outlasts the cycle
@@ -749,7 +899,8 @@ Events Step(const Params& params, World& w) {
       detail::RefereeAnalyse(params, w, ev);
     }
   }
-  for (int k = 0; k < n_on; ++k) UpdateStamina(params, *on[k]);
+  const StaminaRule stamina_rule(params);
+  for (int k = 0; k < n_on; ++k) UpdateStamina(stamina_rule, *on[k]);
   ev.mode_after = w.play_mode;
   return ev;
 }
@@ -770,6 +921,7 @@ Events Step(const Params& params, World& w, const Commands& commands) {
     const int slot = order[k];
     const PlayerCommands& c = commands[slot];
     if (c.turn_neck) ApplyTurnNeck(params, w, slot, c.neck_moment);
+    if (c.change_view) ApplyChangeView(w, slot, c.view_width, c.view_quality);
     ApplyBody(params, w, slot, c.body, &pre);
   }
   Events ev = Step(params, w);

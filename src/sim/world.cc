@@ -92,12 +92,19 @@ std::uint64_t Hash(const World& w) {
     h.D(p.capacity);
     h.I(p.catch_ban);
     h.I(p.goalie_moves);
-    // tackles and fouls, only once they happened (a game without them hashes as before)
-    if (p.tackle_cycles != 0 || p.foul_cycles != 0 || p.yellow_card || p.counts.tackle != 0) {
-      h.I(p.tackle_cycles);
-      h.I(p.foul_cycles);
-      h.I(p.yellow_card);
-      h.I(p.counts.tackle);
+    h.I(p.tackle_cycles);
+    h.I(p.foul_cycles);
+    h.I(p.dash_cycles);
+    h.I(p.yellow_card);
+    h.I(p.red_card);
+    h.I(p.foul_count);
+    h.I(static_cast<int>(p.view_width));
+    h.I(p.view_high);
+    h.I(p.synch_see);
+    const CommandCounts& c = p.counts;
+    for (const int n :
+         {c.kick, c.dash, c.turn, c.catch_, c.move, c.turn_neck, c.change_view, c.tackle}) {
+      h.I(n);
     }
   }
   h.I(w.ball_catcher);
@@ -108,7 +115,28 @@ std::uint64_t Hash(const World& w) {
   h.I(w.referee.time.half_time_count);
   h.I(w.referee.offside.n_candidates);
   h.I(w.referee.offside.after_offside_time);
-  if (w.referee.foul.after_foul_time != 0) h.I(w.referee.foul.after_foul_time);
+  h.I(w.referee.foul.after_foul_time);
+  const IllegalDefenseRefState& d = w.referee.illegal_defense;
+  h.I(d.counter[0]);
+  h.I(d.counter[1]);
+  h.I(Sign(d.last_kicker_side));
+  h.I(d.last_kick_time);
+  h.I(d.after_time);
+  const PenaltyRefState& pen = w.referee.penalty;
+  h.I(pen.started);
+  h.I(pen.time_over);
+  h.I(Sign(pen.pen_side));
+  h.I(Sign(pen.taker_side));
+  h.I(pen.timer);
+  h.I(pen.nr_taken);
+  h.I(pen.last_taker);
+  h.V(pen.prev_ball_pos);
+  for (int s = 0; s < 2; ++s) {
+    h.I(pen.taken_by[s]);
+    h.I(pen.points[s]);
+    h.I(pen.taken[s]);
+  }
+  h.I(Sign(pen.coin_toss_winner));
   Rng copy = w.rng;
   h.I(static_cast<std::int64_t>(copy.Next()));
   return h.h;

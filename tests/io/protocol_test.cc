@@ -64,6 +64,26 @@ TEST(ProtocolTest, ParsesTackleWithAndWithoutTheFoulFlag) {
   }
 }
 
+TEST(ProtocolTest, ChangeViewAsTheServersGrammarHasIt) {
+  auto c = ParsePlayerCommands("(change_view wide low)");
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_EQ(c[0].kind, ClientCommand::Kind::kChangeView);
+  EXPECT_EQ(c[0].view_width, ViewWidth::kWide);
+  EXPECT_EQ(c[0].view_quality, -1);
+  c = ParsePlayerCommands("(change_view narrow high)(synch_see)");
+  EXPECT_EQ(c[0].view_width, ViewWidth::kNarrow);
+  EXPECT_EQ(c[0].view_quality, 1);
+  EXPECT_EQ(c[1].kind, ClientCommand::Kind::kSynchSee);
+  c = ParsePlayerCommands("(change_view normal)");
+  EXPECT_EQ(c[0].view_width, ViewWidth::kNormal);
+  EXPECT_EQ(c[0].view_quality, 0);  // the one-word form
+  // anything else is the server's illegal_command_form
+  for (const char* bad : {"(change_view)", "(change_view far)", "(change_view wide medium)",
+                          "(change_view wide high 1)", "(change_view (wide))", "(synch_see 1)"}) {
+    EXPECT_THROW(ParsePlayerCommands(bad), ProtocolError) << bad;
+  }
+}
+
 TEST(ProtocolTest, TrainerMoveForms) {
   auto t = ParseTrainerCommand("(move (ball) 1 2)");
   EXPECT_EQ(t.kind, TrainerCommand::Kind::kMoveBall);

@@ -13,6 +13,8 @@
 
 #include <gtest/gtest.h>
 
+#include "imbbop/sim/server_real.h"
+
 namespace imbbop::io {
 namespace {
 
@@ -109,7 +111,7 @@ TEST(ServerConfTest, RealFilesGiveTheRcss19DefaultsWithoutWarnings) {
     } else if (it->second == "false") {
       file_value = 0;
     } else {
-      file_value = std::strtod(it->second.c_str(), nullptr);
+      file_value = *ServerReal(it->second);  // as the server reads its file
     }
     EXPECT_EQ(p.*info.member, file_value) << info.name << " = " << it->second;
   }
@@ -139,8 +141,9 @@ TEST(ServerConfTest, RealFilesKeepEveryOtherKeyAsWritten) {
     EXPECT_TRUE(found) << key;
   }
   EXPECT_EQ(p.other.size(), expected);
-  // 112 server keys imbbop does not simulate (the time, offside and tackle ones are simulated)
-  EXPECT_EQ(p.other.size(), 112u + 30u);
+  // 96 server keys imbbop does not simulate (the time, offside, tackle, penalty, illegal
+  // defence and keepaway ones are Params)
+  EXPECT_EQ(p.other.size(), 96u + 30u);
   EXPECT_EQ(p.other.front(), (std::pair<std::string, std::string>{"server::version", "'19.0.0'"}));
 }
 
@@ -155,7 +158,7 @@ TEST(ServerConfTest, RealFilesHaveNoEffectlessValues) {
     std::vector<std::string> warnings;
     ApplyConfFile(kServerConf, p, warnings);
     ApplyConfFile(kPlayerConf, p, warnings);
-    ASSERT_GT(p.other.size(), 140u);
+    ASSERT_GT(p.other.size(), 120u);
     const std::vector<std::string> w = UnsimulatedWarnings(p, base);
     EXPECT_TRUE(w.empty()) << base.profile << ": " << w.front();
   }

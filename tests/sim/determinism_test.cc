@@ -36,7 +36,10 @@ constexpr int kCycles = 10000;
 // the policy's trainer restarts play each time; Hash now covers TimeRef's and OffsideRef's memory.)
 // (Changed when the body direction became radians, as the server stores it, and Deg2Rad the
 // server's a * (pi / 180): the turns, dashes and kicks change in their last bits.)
-constexpr std::uint64_t kGoldenHash = 0x1ba91005bb514dd8ULL;
+// (Changed when the rcss19 defaults became the values the server reads from its server.conf,
+// player_size 0.30000000000000004 and seven more, and Hash came to cover the penalty and
+// illegal-defence referees, the view and every command counter.)
+constexpr std::uint64_t kGoldenHash = 0x3aa329d6f01efcbbULL;
 
 // Both teams of 11, left goalie at its goal, field players spread over their halves.
 void AddTeams(const Params& params, World& w) {

@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include "imbbop/sim/server_real.h"
+
 namespace imbbop {
 namespace {
 
@@ -30,7 +32,8 @@ TEST(ParamsTest, Rcss19MatchesRcssserverTable) {
   EXPECT_TRUE(p.omni_dash);
   EXPECT_TRUE(p.other.empty());
   // rcssserver.md, rcss19 column
-  EXPECT_EQ(p.ball_decay, 0.94);
+  EXPECT_EQ(p.ball_decay, *ServerReal("0.94"));  // as the server reads it
+  EXPECT_NE(p.ball_decay, 0.94);
   EXPECT_EQ(p.ball_speed_max, 3.0);
   EXPECT_EQ(p.ball_accel_max, 2.7);
   EXPECT_EQ(p.ball_rand, 0.05);
@@ -39,14 +42,16 @@ TEST(ParamsTest, Rcss19MatchesRcssserverTable) {
   EXPECT_EQ(p.player_speed_max, 1.05);
   EXPECT_EQ(p.player_accel_max, 1.0);
   EXPECT_EQ(p.player_rand, 0.1);
-  EXPECT_EQ(p.player_size, 0.3);
+  EXPECT_EQ(p.player_size, *ServerReal("0.3"));  // as the server reads it
+  EXPECT_NE(p.player_size, 0.3);
   EXPECT_EQ(p.dash_power_rate, 0.006);
   EXPECT_EQ(p.maxpower, 100.0);
   EXPECT_EQ(p.minpower, -100.0);
   EXPECT_EQ(p.max_dash_power, 100.0);
   EXPECT_EQ(p.min_dash_power, 0.0);
   EXPECT_EQ(p.kick_power_rate, 0.027);
-  EXPECT_EQ(p.kickable_margin, 0.7);
+  EXPECT_EQ(p.kickable_margin, *ServerReal("0.7"));  // as the server reads it
+  EXPECT_NE(p.kickable_margin, 0.7);
   EXPECT_EQ(p.kick_rand, 0.1);
   EXPECT_EQ(p.catchable_area_l, 1.2);
   EXPECT_EQ(p.catchable_area_w, 1.0);
@@ -56,12 +61,16 @@ TEST(ParamsTest, Rcss19MatchesRcssserverTable) {
   EXPECT_EQ(p.goal_width, 14.02);
   EXPECT_EQ(p.stamina_max, 8000.0);
   EXPECT_EQ(p.stamina_inc_max, 45.0);
-  EXPECT_EQ(p.effort_dec_thr, 0.3);
+  EXPECT_EQ(p.effort_dec_thr, *ServerReal("0.3"));  // as the server reads it
+  EXPECT_NE(p.effort_dec_thr, 0.3);
   EXPECT_EQ(p.effort_dec, 0.005);
-  EXPECT_EQ(p.effort_min, 0.6);
-  EXPECT_EQ(p.effort_inc_thr, 0.6);
+  EXPECT_EQ(p.effort_min, *ServerReal("0.6"));  // as the server reads it
+  EXPECT_NE(p.effort_min, 0.6);
+  EXPECT_EQ(p.effort_inc_thr, *ServerReal("0.6"));  // as the server reads it
+  EXPECT_NE(p.effort_inc_thr, 0.6);
   EXPECT_EQ(p.effort_inc, 0.01);
-  EXPECT_EQ(p.recover_dec_thr, 0.3);
+  EXPECT_EQ(p.recover_dec_thr, *ServerReal("0.3"));  // as the server reads it
+  EXPECT_NE(p.recover_dec_thr, 0.3);
   EXPECT_EQ(p.recover_dec, 0.002);
   EXPECT_EQ(p.recover_min, 0.5);
   EXPECT_EQ(p.extra_stamina, 50.0);
@@ -71,7 +80,8 @@ TEST(ParamsTest, Rcss19MatchesRcssserverTable) {
   EXPECT_EQ(p.visible_distance, 3.0);
   EXPECT_EQ(p.simulator_step, 100.0);
   EXPECT_EQ(p.half_time, 300.0);
-  EXPECT_EQ(p.back_dash_rate, 0.7);
+  EXPECT_EQ(p.back_dash_rate, *ServerReal("0.7"));  // as the server reads it
+  EXPECT_NE(p.back_dash_rate, 0.7);
   EXPECT_EQ(p.side_dash_rate, 0.4);
   // rcssserver.md: "1.085 m in rcss19"
   EXPECT_NEAR(p.kickable_area(), 1.085, 1e-12);
@@ -98,10 +108,11 @@ TEST(ParamsTest, Era1999DiffersOnlyWhereTheTableSays) {
   EXPECT_LT(e.stamina_capacity, 0.0);  // unlimited
 
   // every other parameter keeps its rcss19 value
-  const std::set<std::string> changed = {"ball_speed_max",  "ball_accel_max",  "player_speed_max",
-                                         "kick_power_rate", "kick_rand",       "catchable_area_l",
-                                         "stamina_max",     "stamina_inc_max", "min_dash_power",
-                                         "extra_stamina",   "stamina_capacity"};
+  const std::set<std::string> changed = {
+      "ball_speed_max",  "ball_accel_max",   "player_speed_max",
+      "kick_power_rate", "kick_rand",        "catchable_area_l",
+      "stamina_max",     "stamina_inc_max",  "min_dash_power",
+      "extra_stamina",   "stamina_capacity", "penalty_shoot_outs"};  // no shoot-outs before v9
   for (const ParamInfo& info : Params::Table()) {
     if (changed.count(std::string(info.name)) != 0) {
       EXPECT_NE(e.*info.member, r.*info.member) << info.name;
@@ -289,7 +300,8 @@ TEST(ParamsTest, UnsimulatedParametersAreParametersWithAReason) {
     EXPECT_TRUE(seen.insert(std::string(u.name)).second) << u.name << " is listed twice";
     EXPECT_EQ(UnsimulatedReason(u.name), u.reason);
   }
-  EXPECT_EQ(UnsimulatedReason("kick_off_wait"), "kick-offs are not forced yet");
+  EXPECT_EQ(UnsimulatedReason("wind_force"), "wind is not simulated");
+  EXPECT_EQ(UnsimulatedReason("kick_off_wait"), "");  // the game runner's auto mode reads it
   EXPECT_EQ(UnsimulatedReason("half_time"), "");    // TimeRef reads it
   EXPECT_EQ(UnsimulatedReason("ball_decay"), "");   // simulated
   EXPECT_EQ(UnsimulatedReason("back_passes"), "");  // the referee's catch check reads it

@@ -588,13 +588,15 @@ TEST(RefereeTimeTest, TimeOverAfterTheNormalHalvesUnlessDrawnThenExtraHalves) {
   TrainerStart(p, drawn);
   EXPECT_EQ(drawn.play_mode, PlayMode::kKickOffLeft);
   EXPECT_LT(drawn.players[kL2].stamina, p.stamina_max);  // no recovery after normal time
-  // at the end of extra time a draw waits for penalties (not simulated); without: time over
+  // at the end of extra time a draw goes to penalties (referee_penalty_test.cc); without:
+  // time over
   drawn.play_mode = PlayMode::kPlayOn;
   drawn.referee.time.half_time_count = 3;
   drawn.time = 7999;
-  Step(p, drawn);
-  EXPECT_EQ(drawn.time, 8000);
-  EXPECT_EQ(drawn.play_mode, PlayMode::kPlayOn);
+  World shoot_out = drawn;
+  Step(p, shoot_out);
+  EXPECT_EQ(shoot_out.time, 8000);
+  EXPECT_TRUE(IsPenaltyShootOut(shoot_out.play_mode)) << PlayModeName(shoot_out.play_mode);
   Params no_pen = p;
   no_pen.penalty_shoot_outs = 0.0;
   drawn.time = 7999;

@@ -172,11 +172,11 @@ TEST(SimOptionsCli, AnUnsimulatedParameterIsAWarningAndASimulatedOneIsNot) {
     EXPECT_EQ(quiet.rc, 0) << run << ": " << quiet.err;
     EXPECT_EQ(quiet.err, "") << run;
     // not simulated: one warning naming it, and the run goes on
-    const Result r = Imbbop(run + " --set kick_off_wait=50");
+    const Result r = Imbbop(run + " --set wind_force=50");
     EXPECT_EQ(r.rc, 0) << run << ": " << r.err;
     EXPECT_EQ(r.err,
-              "imbbop: warning: server::kick_off_wait = 50 is not simulated (kick-offs are not "
-              "forced yet); it has no effect\n")
+              "imbbop: warning: server::wind_force = 50 is not simulated (wind is not "
+              "simulated); it has no effect\n")
         << run;
   }
   // the same value as the profile's is no warning; a key kept in Params::other is compared
@@ -198,7 +198,7 @@ TEST(SimOptionsCli, ManyUnsimulatedValuesAreSummarised) {
   for (int k = 0; k < 25; ++k) text += "server::clang_win_size = 1\n";  // one key, kept once
   text +=
       "server::audio_cut_dist = 3\nserver::clang_mess_delay = 1\nserver::connect_wait = 2\n"
-      "server::control_radius = 1\nserver::keepaway = true\nserver::keepaway_length = 1\n"
+      "server::control_radius = 1\nserver::keepaway_start = 1\nserver::keepaway_length = 1\n"
       "server::keepaway_width = 1\nserver::hear_max = 2\nserver::hear_inc = 2\n"
       "server::hear_decay = 2\nserver::say_msg_size = 1\nserver::port = 7000\n";
   const Result r = Imbbop("params --conf " + WriteConf(text));

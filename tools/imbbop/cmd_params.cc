@@ -19,8 +19,9 @@ void AddParams(CLI::App& app) {
       "params",
       "Print the simulator's parameters in rcssserver's server.conf syntax: a profile, optionally "
       "overridden by server.conf/player.conf files and --set options (applied in that order).\n"
-      "A parameter the simulator does not simulate (wind, vision, penalties, ...) given a value "
-      "other than the profile's (or rcssserver 19's) is a warning on stderr.");
+      "A parameter the simulator does not simulate (wind, vision, ...) given a value other than "
+      "the profile's (or rcssserver 19's) is a warning on stderr; a combination it refuses "
+      "(keepaway on, a negative pen_*_wait) is an error.");
   AddSimOptions(*sub, *opt);
   sub->add_option("--player-conf", opt->player_conf, "A player.conf file applied after --conf")
       ->type_name("FILE");

@@ -18,11 +18,13 @@ class ProtocolError : public std::runtime_error {
 
 // One player command as the simulator acts on it.
 struct ClientCommand {
-  enum class Kind { kBody, kTurnNeck, kIgnored };
+  enum class Kind { kBody, kTurnNeck, kChangeView, kSynchSee, kIgnored };
   Kind kind = Kind::kIgnored;
-  BodyCommand body;        // for kBody
-  double neck_moment = 0;  // deg, for kTurnNeck
-  std::string name;        // the command's name as sent ("dash", "say", ...)
+  BodyCommand body;                           // for kBody
+  double neck_moment = 0;                     // deg, for kTurnNeck
+  ViewWidth view_width = ViewWidth::kNormal;  // for kChangeView
+  int view_quality = 0;                       // for kChangeView: 1 high, -1 low, 0 not given
+  std::string name;                           // the command's name as sent ("dash", "say", ...)
 };
 
 // The commands of one datagram from a player, in order (a datagram may hold several, e.g.

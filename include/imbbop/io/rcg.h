@@ -70,7 +70,7 @@ class RcgWriter {
   std::string team_left_, team_right_;
   // what a disabled slot is written with
   double stamina_max_ = 0.0, effort_init_ = 0.0, recover_init_ = 0.0, capacity_ = 0.0;
-  double view_width_ = 0.0;
+  double view_width_ = 0.0;  // deg, visible_angle (a normal view)
   // what the previous Write wrote
   bool wrote_ = false;
   PlayMode last_mode_ = PlayMode::kNull;

@@ -34,11 +34,17 @@ struct BodyCommand {
   }
 };
 
+// A view width (change_view).
+enum class ViewWidth : std::uint8_t { kNarrow, kNormal, kWide };
+
 // What one player sends in a cycle.
 struct PlayerCommands {
-  BodyCommand body;          // at most one body command
-  bool turn_neck = false;    // whether a turn_neck is sent too
-  double neck_moment = 0.0;  // deg
+  BodyCommand body;                           // at most one body command
+  bool turn_neck = false;                     // whether a turn_neck is sent too
+  double neck_moment = 0.0;                   // deg
+  bool change_view = false;                   // whether a change_view is sent too
+  ViewWidth view_width = ViewWidth::kNormal;  // its width
+  int view_quality = 0;  // its quality: 1 high, -1 low, 0 not given (the one-word form)
 };
 
 // Every player's commands for one cycle, by slot.

@@ -19,8 +19,9 @@ constexpr int Sign(Side s) {
   return static_cast<int>(s);
 }
 
-// rcssserver's play modes (the ones a referee of this simulator can set; penalties and illegal
-// defence are not among them yet).
+// rcssserver's play modes (the ones a referee of this simulator can set, named as the server
+// names them; the server's penalty_kick_l/r, first_half_over, pause, human_judge and the
+// foul_multiple_attack / foul_ballout ones are set by no referee of rcssserver 19).
 enum class PlayMode : std::uint8_t {
   kNull,
   kBeforeKickOff,
@@ -53,6 +54,18 @@ enum class PlayMode : std::uint8_t {
   kFoulChargeRight,
   kFoulPushLeft,  // rcssserver's other foul stoppage (no referee of the server calls it)
   kFoulPushRight,
+  kPenaltySetupLeft,  // PenaltyRef: the left team's taker and the goalie get ready
+  kPenaltySetupRight,
+  kPenaltyReadyLeft,  // PenaltyRef: the left team's taker may kick
+  kPenaltyReadyRight,
+  kPenaltyTakenLeft,  // PenaltyRef: the left team's penalty is under way
+  kPenaltyTakenRight,
+  kPenaltyMissLeft,  // PenaltyRef: the left team's penalty missed
+  kPenaltyMissRight,
+  kPenaltyScoreLeft,  // PenaltyRef: the left team's penalty scored
+  kPenaltyScoreRight,
+  kIllegalDefenseLeft,  // IllegalDefenseRef: the left team defended illegally (free kick right)
+  kIllegalDefenseRight,
   kCount
 };
 
@@ -62,6 +75,8 @@ std::string_view PlayModeName(PlayMode mode);
 std::optional<PlayMode> ParsePlayMode(std::string_view name);
 // Whether the ball is dead and time stands still in mode (goal, faults, offside, ...).
 bool IsStoppage(PlayMode mode);
+// Whether mode is one of the penalty shoot-out's (Referee::isPenaltyShootOut with NEUTRAL).
+bool IsPenaltyShootOut(PlayMode mode);
 // Whether players cannot kick in mode (before kick-off, stoppages, time over).
 bool KicksIgnored(PlayMode mode);
 // The side that takes the set play of mode, or kNeutral.

@@ -45,8 +45,22 @@ class Rng {
   }
   // True with probability p (p <= 0: never draws true; p >= 1: always).
   bool Bernoulli(double p) { return Uniform() < p; }
-  // Uniform integer in [0, n) for n > 0 (Lemire's method, unbiased).
-  std::uint64_t Below(std::uint64_t n);
+  // Uniform integer in [0, n) for n > 0 (Lemire's method, unbiased). Inline: the command
+  // order's shuffle calls it for every player every cycle.
+  std::uint64_t Below(std::uint64_t n) {
+    // multiply-shift with rejection of the biased low range
+    __extension__ typedef unsigned __int128 U128;
+    U128 m = static_cast<U128>(Next()) * n;
+    auto low = static_cast<std::uint64_t>(m);
+    if (low < n) {
+      const std::uint64_t threshold = (0 - n) % n;
+      while (low < threshold) {
+        m = static_cast<U128>(Next()) * n;
+        low = static_cast<std::uint64_t>(m);
+      }
+    }
+    return static_cast<std::uint64_t>(m >> 64);
+  }
   // A generator for stream k of this seed, independent of the draws made so far.
   static Rng ForStream(std::uint64_t seed, std::uint64_t k);
 

@@ -44,6 +44,16 @@ struct ForcedDraws {
 // refused (false). forced, if given, decides a tackle's random draws (see ForcedDraws).
 bool ApplyBody(const Params& params, World& world, int slot, const BodyCommand& cmd,
                Events* events = nullptr, const ForcedDraws* forced = nullptr);
+// (change_view WIDTH [QUALITY]) from slot, as rcssserver 19's Player::change_view: quality 1
+// (high) or -1 (low) is the two-word form, 0 the one-word form (high quality). A player that
+// sent synch_see has a low quality refused (false, not counted); otherwise sets the width and
+// quality and counts it. No limit per cycle.
+bool ApplyChangeView(World& world, int slot, ViewWidth width, int quality);
+// (synch_see) from slot: its views are synchronous from now on, at high quality.
+void ApplySynchSee(World& world, int slot);
+// The visible angle (deg) of p's view: visible_angle (deg) scaled by its width, as the server
+// computes it for asynchronous (x 1/2, 1, 2) or synchronous (x 2/3, 4/3, 2) views.
+double VisibleAngle(double visible_angle, const Player& p);
 // (turn_neck moment): returns false if a turn_neck was already sent this cycle.
 bool ApplyTurnNeck(const Params& params, World& world, int slot, double moment);
 

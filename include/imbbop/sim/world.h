@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "imbbop/geom/vec2.h"
+#include "imbbop/sim/commands.h"
 #include "imbbop/sim/play_mode.h"
 #include "imbbop/sim/rng.h"
 #include "imbbop/sim/slot.h"
@@ -24,6 +25,7 @@ struct Ball {
 // Per-player command counters, as fullstate's (count ...) reports them.
 struct CommandCounts {
   int kick = 0, dash = 0, turn = 0, catch_ = 0, move = 0, turn_neck = 0;
+  int change_view = 0;  // view changes accepted
   int tackle = 0;  // tackles taken (rcssserver's M_tackle_count; not in fullstate's counts)
 };
 
@@ -54,6 +56,10 @@ struct Player {
   bool yellow_card = false;  // one yellow card (a second one is a red card)
   bool red_card = false;     // sent off: the player is disabled for good
   int foul_count = 0;        // fouls called against the player
+  // the view (Player::change_view, synch_see; it only matters to vision, which is to come)
+  ViewWidth view_width = ViewWidth::kNormal;
+  bool view_high = true;   // high view quality (false: low)
+  bool synch_see = false;  // sent (synch_see): its views come every cycle
   // this cycle's bookkeeping (reset at every step)
   bool command_done = false;  // a body command was accepted (or a tackle / foul bans them)
   bool turn_neck_done = false;
@@ -129,6 +135,32 @@ struct FoulRefState {
   int after_foul_time = 0;  // cycles spent in a foul_charge / foul_push stoppage
 };
 
+// IllegalDefenseRef's memory (rcssserver's M_left/right_illegal_counter, M_last_kicker_side,
+// M_last_kick_time, M_after_illegal_defense_time).
+struct IllegalDefenseRefState {
+  std::array<int, 2> counter{};            // cycles, left / right in illegal defence in a row
+  Side last_kicker_side = Side::kNeutral;  // the last kick's team; kNeutral after two in a cycle
+  int last_kick_time = -1;                 // cycles, the time of that kick
+  int after_time = 0;                      // cycles spent in the illegal_defense_l/r stoppage
+};
+
+// PenaltyRef's memory: the shoot-out's draw, timer, takers and score (the shoot-out score is
+// the teams' penalty points, separate from World::score, as in the server's Team).
+struct PenaltyRefState {
+  bool started = false;              // the shoot-out began (the server's static first_time)
+  bool time_over = false;            // decided: time_over at the next analysis (M_timeover)
+  Side pen_side = Side::kNeutral;    // the goal the shoot-out is played on (drawn)
+  Side taker_side = Side::kNeutral;  // the team taking the current penalty (M_cur_pen_taker)
+  int timer = -1;                    // cycles left in the current penalty mode
+  int nr_taken = 0;                  // penalties taken by both teams (M_pen_nr_taken)
+  int last_taker = -1;               // slot of the player who kicked this penalty, -1 if none
+  Vec2 prev_ball_pos;                // m, the ball at the previous analysis (goal-line crossing)
+  std::array<std::uint16_t, 2> taken_by{};  // left / right: bit unum set once unum took one
+  std::array<int, 2> points{};              // left / right penalties scored (Team::penaltyPoint)
+  std::array<int, 2> taken{};               // left / right penalties taken (Team::penaltyTaken)
+  Side coin_toss_winner = Side::kNeutral;   // pen_random_winner's draw (Team::penaltyWon)
+};
+
 // The referee's memory between cycles: one part per rcssserver sub-referee, in the server's
 // order (src/sim/referee.cc runs them).
 struct RefereeState {
@@ -139,6 +171,8 @@ struct RefereeState {
   TouchRefState touch;           // TouchRef (src/sim/referee_touch.cc)
   CatchRefState catch_;          // CatchRef (src/sim/referee_catch.cc)
   FoulRefState foul;             // FoulRef (src/sim/referee_foul.cc)
+  IllegalDefenseRefState illegal_defense;  // IllegalDefenseRef (referee_illegal_defense.cc)
+  PenaltyRefState penalty;                 // PenaltyRef (src/sim/referee_penalty.cc)
 };
 
 // The whole state.
@@ -158,6 +192,15 @@ struct World {
   Player& player(Side side, int unum) { return players[SlotOf(side, unum)]; }
   const Player& player(Side side, int unum) const { return players[SlotOf(side, unum)]; }
 };
+
+// The shoot-out's winner: the team with more penalty points once it is over (time_over), the
+// coin toss's under pen_random_winner, else kNeutral (no shoot-out, not over, or drawn).
+inline Side PenaltyShootOutWinner(const World& world) {
+  const PenaltyRefState& p = world.referee.penalty;
+  if (!p.started || world.play_mode != PlayMode::kTimeOver) return Side::kNeutral;
+  if (p.points[0] != p.points[1]) return p.points[0] > p.points[1] ? Side::kLeft : Side::kRight;
+  return p.coin_toss_winner;
+}
 
 // An empty world at time 0, before kick-off, with stamina etc. as params start them and the
 // random generator seeded with seed. No players are enabled.
