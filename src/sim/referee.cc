@@ -60,6 +60,21 @@ bool InPenaltyArea(const Params& params, Side side, Vec2 p) {
   return in(-1.0) || in(+1.0);
 }
 
+// Referee::crossGoalLine (referee.cpp:402), TouchRef's and PenaltyRef's: the ball went from prev
+// to cur over side's goal line between the posts, in the server's arithmetic
+bool CrossGoalLine(const Params& params, Side side, Vec2 prev, Vec2 cur) {
+  const double line = kHalfLength + params.ball_size;
+  if (prev.x == cur.x) return false;
+  if (std::fabs(cur.x) <= line || std::fabs(prev.x) > line) return false;
+  if (Sign(side) * cur.x >= 0.0) return false;
+  const double post_y = params.goal_width * 0.5 + Params::kGoalPostRadius;
+  if (std::fabs(prev.y) > post_y && std::fabs(prev.x) > kHalfLength) return false;
+  const double gradient = (cur.y - prev.y) / (cur.x - prev.x);
+  const double offset = prev.y - gradient * prev.x;
+  const double x = line * -Sign(side);
+  return std::fabs(gradient * x + offset) <= post_y;
+}
+
 // Referee::clearPlayersFromBall: side's players (all for kNeutral) out of a circle around
 // the ball, at rest
 void ClearPlayersFromBall(const Params& params, World& w, Side side) {

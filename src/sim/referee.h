@@ -187,6 +187,10 @@ void TackleTaken(const Params& params, World& world, int slot, double accel, boo
 void BallCaught(const Params& params, World& world, int slot);
 }  // namespace penalty_ref
 
+// Referee::crossGoalLine: the ball went from prev to cur (m) over side's goal line between the
+// posts (TouchRef's goals, PenaltyRef's).
+bool CrossGoalLine(const Params& params, Side side, Vec2 prev, Vec2 cur);
+
 // What Referee::checkFoul saw in a tackle.
 struct FoulCheck {
   bool charge = false;  // a foul
@@ -194,7 +198,7 @@ struct FoulCheck {
   bool red = false;     // a red card
 };
 // Referee::checkFoul for slot's tackle (foul: intentional), with its side effects (the fouled
-// opponents frozen for foul_cycles) and draws (forced may be nullptr); referee_penalty.cc.
+// opponents frozen for foul_cycles) and draws (forced may be nullptr); referee_foul.cc.
 FoulCheck CheckFoul(const Params& params, World& world, int slot, bool foul,
                     const ForcedDraws* forced);
 

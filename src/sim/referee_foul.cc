@@ -54,44 +54,9 @@ void CallFoul(const Params& params, World& w, int slot) {
 
 void TackleTaken(const Params& params, World& w, int slot, bool foul, const ForcedDraws* forced) {
   if (IsPenaltyShootOut(w.play_mode)) return;  // referee.cpp:2758
-  const int f_foul = forced != nullptr ? forced->foul : -1;
-  const int f_red = forced != nullptr ? forced->red : -1;
-  const Player& tackler = w.players[slot];
   // Referee::checkFoul
-  bool charge = false, yellow = false, red = false;
-  const Vec2 ball = w.ball.pos;
-  const double ball_dist2 = tackler.pos.dist2(ball);
-  const double ball_angle = (ball - tackler.pos).th();
-  const double kickable = params.kickable_area();
-  for (Player& p : w.players) {
-    if (!p.enabled || p.side == tackler.side) continue;
-    if (p.pos.dist2(ball) > kickable * kickable) continue;  // Player::ballKickable
-    bool pre_check = false;
-    if (foul) {
-      // Player::setFoulCharged: frozen for foul_cycles
-      p.foul_cycles = static_cast<int>(params.foul_cycles);
-      p.command_done = true;
-      if (Draw(w.rng, params.foul_detect_probability, f_foul)) pre_check = charge = true;
-    }
-    if (p.dash_cycles < 0) continue;  // Player::dashed: no dash this cycle or the last
-    Vec2 rel = p.pos - tackler.pos;
-    if (rel.r2() > ball_dist2) continue;  // further than the ball
-    rel = rel.rotated(-ball_angle);
-    if (rel.x < 0.0 || std::fabs(rel.y) > 2.0 * params.player_size) continue;
-    if (std::fabs(NormalizeRad(p.body_rad - ball_angle)) > kPi * 0.5) continue;
-    if (foul) {
-      if (pre_check) {
-        yellow = true;
-        if (Draw(w.rng, params.red_card_probability, f_red)) {
-          yellow = false;
-          red = true;
-        }
-      }
-    } else if (Draw(w.rng, params.foul_detect_probability, f_foul)) {
-      charge = true;
-      if (Draw(w.rng, params.red_card_probability, f_red)) yellow = true;
-    }
-  }
+  const FoulCheck c = CheckFoul(params, w, slot, foul, forced);
+  const bool charge = c.charge, yellow = c.yellow, red = c.red;
   // FoulRef::tackleTaken: callRedCard, callYellowCard or callFoul
   if (!charge && !yellow && !red) return;
   CallFoul(params, w, slot);
@@ -138,3 +103,50 @@ void PlayModeChange(const Params&, World& w, PlayMode mode) {
 }
 
 }  // namespace imbbop::detail::foul_ref
+
+namespace imbbop::detail {
+
+// Referee::checkFoul (referee.cpp:802), FoulRef's and PenaltyRef's (FoulRef returns early in the
+// shoot-out): the fouled opponents are charged (setFoulCharged), and the draws
+FoulCheck CheckFoul(const Params& params, World& w, int slot, bool foul,
+                    const ForcedDraws* forced) {
+  const int f_foul = forced != nullptr ? forced->foul : -1;
+  const int f_red = forced != nullptr ? forced->red : -1;
+  FoulCheck c;
+  const Player& tackler = w.players[slot];
+  const Vec2 ball = w.ball.pos;
+  const double ball_dist2 = tackler.pos.dist2(ball);
+  const double ball_angle = (ball - tackler.pos).th();
+  const double kickable = params.kickable_area();
+  for (Player& p : w.players) {
+    if (!p.enabled || p.side == tackler.side) continue;
+    if (p.pos.dist2(ball) > kickable * kickable) continue;  // Player::ballKickable
+    bool pre_check = false;
+    if (foul) {
+      p.foul_cycles = static_cast<int>(params.foul_cycles);  // Player::setFoulCharged
+      p.command_done = true;
+      if (Draw(w.rng, params.foul_detect_probability, f_foul)) pre_check = c.charge = true;
+    }
+    if (p.dash_cycles < 0) continue;  // Player::dashed
+    Vec2 rel = p.pos - tackler.pos;
+    if (rel.r2() > ball_dist2) continue;
+    rel = rel.rotated(-ball_angle);
+    if (rel.x < 0.0 || std::fabs(rel.y) > 2.0 * params.player_size) continue;
+    if (std::fabs(NormalizeRad(p.body_rad - ball_angle)) > kPi * 0.5) continue;
+    if (foul) {
+      if (pre_check) {
+        c.yellow = true;
+        if (Draw(w.rng, params.red_card_probability, f_red)) {
+          c.yellow = false;
+          c.red = true;
+        }
+      }
+    } else if (Draw(w.rng, params.foul_detect_probability, f_foul)) {
+      c.charge = true;
+      if (Draw(w.rng, params.red_card_probability, f_red)) c.yellow = true;
+    }
+  }
+  return c;
+}
+
+}  // namespace imbbop::detail

@@ -56,20 +56,6 @@ double CenterRadius(const Params& params) {
   return Params::kKickOffClearDistance - params.player_size;
 }
 
-// Referee::crossGoalLine (referee.cpp:405): the ball entered side's goal between the posts
-bool CrossGoalLine(const Params& params, Side side, Vec2 prev, Vec2 cur) {
-  const double line = kHalfLength + params.ball_size;
-  if (prev.x == cur.x) return false;
-  if (std::fabs(cur.x) <= line || std::fabs(prev.x) > line) return false;
-  if (Sign(side) * cur.x >= 0.0) return false;
-  const double post_y = params.goal_width * 0.5 + Params::kGoalPostRadius;
-  if (std::fabs(prev.y) > post_y && std::fabs(prev.x) > kHalfLength) return false;
-  const double gradient = (cur.y - prev.y) / (cur.x - prev.x);
-  const double offset = prev.y - gradient * prev.x;
-  const double x = line * -Sign(side);
-  return std::fabs(gradient * x + offset) <= post_y;
-}
-
 void CheckScore(const Params& params, World& w);
 
 // PenaltyRef::penalty_init (referee.cpp:3644): the other team's turn, the ball on the spot
@@ -505,48 +491,5 @@ void BallCaught(const Params& params, World& w, int slot) {
 }
 
 }  // namespace penalty_ref
-
-// Referee::checkFoul (referee.cpp:802), as PenaltyRef calls it (FoulRef returns early in the
-// shoot-out): the fouled opponents are charged (setFoulCharged), and the draws
-FoulCheck CheckFoul(const Params& params, World& w, int slot, bool foul,
-                    const ForcedDraws* forced) {
-  const int f_foul = forced != nullptr ? forced->foul : -1;
-  const int f_red = forced != nullptr ? forced->red : -1;
-  FoulCheck c;
-  const Player& tackler = w.players[slot];
-  const Vec2 ball = w.ball.pos;
-  const double ball_dist2 = tackler.pos.dist2(ball);
-  const double ball_angle = (ball - tackler.pos).th();
-  const double kickable = params.kickable_area();
-  for (Player& p : w.players) {
-    if (!p.enabled || p.side == tackler.side) continue;
-    if (p.pos.dist2(ball) > kickable * kickable) continue;  // Player::ballKickable
-    bool pre_check = false;
-    if (foul) {
-      p.foul_cycles = static_cast<int>(params.foul_cycles);  // Player::setFoulCharged
-      p.command_done = true;
-      if (Draw(w.rng, params.foul_detect_probability, f_foul)) pre_check = c.charge = true;
-    }
-    if (p.dash_cycles < 0) continue;  // Player::dashed
-    Vec2 rel = p.pos - tackler.pos;
-    if (rel.r2() > ball_dist2) continue;
-    rel = rel.rotated(-ball_angle);
-    if (rel.x < 0.0 || std::fabs(rel.y) > 2.0 * params.player_size) continue;
-    if (std::fabs(NormalizeRad(p.body_rad - ball_angle)) > kPi * 0.5) continue;
-    if (foul) {
-      if (pre_check) {
-        c.yellow = true;
-        if (Draw(w.rng, params.red_card_probability, f_red)) {
-          c.yellow = false;
-          c.red = true;
-        }
-      }
-    } else if (Draw(w.rng, params.foul_detect_probability, f_foul)) {
-      c.charge = true;
-      if (Draw(w.rng, params.red_card_probability, f_red)) c.yellow = true;
-    }
-  }
-  return c;
-}
 
 }  // namespace imbbop::detail

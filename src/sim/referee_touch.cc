@@ -9,19 +9,6 @@
 namespace imbbop::detail::touch_ref {
 namespace {
 
-// TouchRef::crossGoalLine: the ball entered side's goal between the posts in this step
-bool CrossGoalLine(const Params& params, Side side, Vec2 prev, Vec2 cur) {
-  const double line = kHalfLength + params.ball_size;
-  if (prev.x == cur.x) return false;
-  if (std::fabs(cur.x) <= line || std::fabs(prev.x) > line) return false;
-  if (Sign(side) * cur.x >= 0.0) return false;
-  const double post_y = params.goal_width * 0.5 + Params::kGoalPostRadius;
-  if (std::fabs(prev.y) > post_y && std::fabs(prev.x) > kHalfLength) return false;
-  const double x = line * -Sign(side);
-  const double y = prev.y + (cur.y - prev.y) * (x - prev.x) / (cur.x - prev.x);
-  return std::fabs(y) <= post_y;
-}
-
 // TouchRef::checkGoal
 bool CheckGoal(const Params& params, World& w, Events& ev) {
   if (IsAfterGoal(w.play_mode) || w.play_mode == PlayMode::kTimeOver) return false;
