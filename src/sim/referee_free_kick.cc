@@ -77,6 +77,8 @@ void PlayModeChange(const Params& params, World& w, PlayMode mode) {
   const Side taker = SetPlaySide(mode);
   if (taker != Side::kNeutral) ClearPlayersFromBall(params, w, Opponent(taker));
   if (mode == PlayMode::kDropBall) ClearPlayersFromBall(params, w, Side::kNeutral);
+  // consecutive goal kicks (proper_goal_kicks): counted until play goes on
+  r.goal_kick_count = IsGoalKick(mode) ? r.goal_kick_count + 1 : 0;
   // the drop-ball timer
   if (IsGoalKick(mode) || IsFreeKickLike(mode)) {
     r.drop_timer = static_cast<int>(params.drop_ball_time);
@@ -93,6 +95,8 @@ bool BallTouched(const Params& params, World& w, int slot) {
   const Side side = w.players[slot].side;
   if (IsGoalKick(w.play_mode) && side != SetPlaySide(w.play_mode)) {
     AwardGoalKick(params, w, Opponent(side));
+    w.referee.free_kick.goal_kick_count = -1;
+    w.referee.free_kick.kick_taken = false;
     return false;
   }
   return CheckTaker(params, w, slot);
@@ -106,13 +110,23 @@ bool KickTaken(const Params& params, World& w, int slot, double /*accel*/) {
   if (IsGoalKick(m)) {
     if (p.side != SetPlaySide(m)) {
       AwardGoalKick(params, w, Opponent(p.side));
+      r.goal_kick_count = -1;
+      r.kick_taken = false;
       return false;
     }
-    // the same taker kicking again after a dash; without one it is a compound kick
-    if (r.kick_taken && slot == r.taker && p.counts.dash != r.taker_dashes &&
-        params.free_kick_faults != 0.0) {
-      CallFreeKickFault(params, w, p.side);
-      return false;
+    if (r.kick_taken) {
+      const Side taker_side = w.players[r.taker].side;
+      if (slot != r.taker) {
+        // the ball touched by another player before it left the area
+        if (params.proper_goal_kicks != 0.0) AwardGoalKick(params, w, taker_side);
+      } else if (p.counts.dash != r.taker_dashes) {
+        // the same taker kicking again after a dash; without one it is a compound kick
+        if (params.free_kick_faults != 0.0) {
+          CallFreeKickFault(params, w, p.side);
+          return false;
+        }
+        if (params.proper_goal_kicks != 0.0) AwardGoalKick(params, w, taker_side);
+      }
     }
     TakeKick(w, slot);  // the mode stays goal_kick until the ball leaves the area
     return true;
@@ -148,6 +162,17 @@ void Analyse(const Params& params, World& w, Events&) {
     PlacePlayersInField(w);
     if (!InPenaltyArea(params, Side::kNeutral, w.ball.pos)) {
       ChangePlayMode(params, w, PlayMode::kPlayOn);
+    } else if (r.kick_taken && params.proper_goal_kicks != 0.0) {
+      // the kick stopped inside the area: taken again, or after max_goal_kicks in a row a free
+      // kick to the other side where the ball is
+      if (w.ball.vel.r() < params.stopped_ball_vel) {
+        const Side taker_side = w.players[r.taker].side;
+        if (r.goal_kick_count >= static_cast<int>(params.max_goal_kicks)) {
+          AwardFreeKick(params, w, Opponent(taker_side), w.ball.pos);
+        } else {
+          AwardGoalKick(params, w, taker_side);
+        }
+      }
     } else if (r.drop_timer > -1 && --r.drop_timer <= 0) {
       DropBall(params, w, w.ball.pos);
     }

@@ -21,6 +21,8 @@ World MakeWorld(const Params& params, std::uint64_t seed) {
     p.recovery = params.recover_init;
     p.capacity = params.stamina_capacity;
   }
+  // Stadium's constructor: the teams' points start at start_goal_l/r
+  w.score = {static_cast<int>(params.start_goal_l), static_cast<int>(params.start_goal_r)};
   return w;
 }
 
@@ -111,6 +113,7 @@ std::uint64_t Hash(const World& w) {
   h.I(w.referee.touch.last_toucher);
   h.I(w.referee.ball_stuck.cycles);
   h.I(w.referee.free_kick.drop_timer);
+  h.I(w.referee.free_kick.goal_kick_count);
   h.I(w.referee.touch.after_goal_time);
   h.I(w.referee.time.half_time_count);
   h.I(w.referee.offside.n_candidates);

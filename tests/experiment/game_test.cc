@@ -41,7 +41,7 @@ constexpr std::uint64_t kSeed = 45;
 // (about four seeds in five reach every mode; one in seven shows a red card). The value was
 // computed on x86-64 with glibc 2.36's libm (see tests/sim/determinism_test.cc: a mismatch on
 // a new platform alone is a portability finding).
-constexpr std::uint64_t kGoldenHash = 0x889bdd107bb4d516ULL;
+constexpr std::uint64_t kGoldenHash = 0x26aa6d62bd1f7d16ULL;
 
 // rcssserver 19's defaults but for what makes the game end at time over after its two halves
 // whatever the score: no extra halves and no penalty shoot-out.

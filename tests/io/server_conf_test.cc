@@ -141,9 +141,9 @@ TEST(ServerConfTest, RealFilesKeepEveryOtherKeyAsWritten) {
     EXPECT_TRUE(found) << key;
   }
   EXPECT_EQ(p.other.size(), expected);
-  // 96 server keys imbbop does not simulate (the time, offside, tackle, penalty, illegal
-  // defence and keepaway ones are Params)
-  EXPECT_EQ(p.other.size(), 96u + 30u);
+  // 91 server keys imbbop does not simulate (the time, offside, tackle, penalty, illegal
+  // defence, keepaway, goal-kick and start-goal ones are Params) and 30 player keys
+  EXPECT_EQ(p.other.size(), 91u + 30u);
   EXPECT_EQ(p.other.front(), (std::pair<std::string, std::string>{"server::version", "'19.0.0'"}));
 }
 

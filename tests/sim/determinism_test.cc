@@ -38,8 +38,8 @@ constexpr int kCycles = 10000;
 // server's a * (pi / 180): the turns, dashes and kicks change in their last bits.)
 // (Changed when the rcss19 defaults became the values the server reads from its server.conf,
 // player_size 0.30000000000000004 and seven more, and Hash came to cover the penalty and
-// illegal-defence referees, the view and every command counter.)
-constexpr std::uint64_t kGoldenHash = 0x3aa329d6f01efcbbULL;
+// illegal-defence referees, the view, every command counter and FreeKickRef's goal-kick count.)
+constexpr std::uint64_t kGoldenHash = 0x2ada672646cd921bULL;
 
 // Both teams of 11, left goalie at its goal, field players spread over their halves.
 void AddTeams(const Params& params, World& w) {

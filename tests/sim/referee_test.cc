@@ -316,6 +316,62 @@ TEST(RefereeFreeKickTest, AGoalKickEndsWhenTheBallLeavesThePenaltyArea) {
   EXPECT_GT(w.ball.pos.x, -36.0 - p.ball_size);
 }
 
+TEST(RefereeFreeKickTest, WithProperGoalKicksAKickThatStopsInTheAreaIsRetakenThenAFreeKick) {
+  // FreeKickRef::analyse with proper_goal_kicks: a goal kick's ball that stops inside the
+  // penalty area gives the goal kick again, and after max_goal_kicks of them in a row a free
+  // kick to the other side where the ball lies
+  Params p = NoNoise();
+  p.proper_goal_kicks = 1.0;
+  const Vec2 spot{-(Params::kPitchLength / 2.0 - Params::kGoalAreaLength),
+                  Params::kGoalAreaWidth / 2.0};
+  World w = InMode(p, PlayMode::kGoalKickLeft, spot);
+  AddPlayer(p, w, Side::kLeft, 2, false, {spot.x - 0.5, spot.y}, 0.0);
+  int retaken = 0;
+  for (int kick = 0; kick < 3; ++kick) {
+    ASSERT_EQ(w.play_mode, PlayMode::kGoalKickLeft) << kick;
+    ASSERT_TRUE(ApplyBody(p, w, kL2, BodyCommand::Kick(10.0, 0.0))) << kick;
+    bool stopped = false;
+    for (int c = 0; c < 200 && !stopped; ++c) {
+      Step(p, w);
+      stopped = w.play_mode != PlayMode::kGoalKickLeft || w.ball.pos == spot;
+      if (!stopped) {
+        ASSERT_LT(w.ball.pos.x, -36.0) << "the soft kick stays in the area";
+      }
+    }
+    ASSERT_TRUE(stopped) << kick;
+    if (w.play_mode == PlayMode::kGoalKickLeft) ++retaken;
+  }
+  EXPECT_EQ(retaken, 2);  // max_goal_kicks 3: the first goal kick and two retaken
+  EXPECT_EQ(w.play_mode, PlayMode::kFreeKickRight);
+  // where the third kick stopped, moved out of the left penalty area (Referee::awardFreeKick)
+  EXPECT_NEAR(w.ball.pos.x, -Params::kPitchLength / 2.0 + Params::kPenaltyAreaLength, 1e-9);
+  EXPECT_EQ(w.ball.vel, Vec2{});
+}
+
+TEST(RefereeFreeKickTest, WithoutProperGoalKicksAStoppedGoalKickWaitsForTheDropBall) {
+  const Params p = NoNoise();
+  ASSERT_EQ(p.proper_goal_kicks, 0.0);
+  const Vec2 spot{-(Params::kPitchLength / 2.0 - Params::kGoalAreaLength),
+                  Params::kGoalAreaWidth / 2.0};
+  World w = InMode(p, PlayMode::kGoalKickLeft, spot);
+  AddPlayer(p, w, Side::kLeft, 2, false, {spot.x - 0.5, spot.y}, 0.0);
+  ASSERT_TRUE(ApplyBody(p, w, kL2, BodyCommand::Kick(10.0, 0.0)));
+  for (int c = 0; c < 99; ++c) Step(p, w);
+  EXPECT_EQ(w.play_mode, PlayMode::kGoalKickLeft);
+  EXPECT_NE(w.ball.pos, spot);  // never retaken
+  Step(p, w);
+  EXPECT_EQ(w.play_mode, PlayMode::kPlayOn);  // drop_ball_time: a drop ball, then play on
+}
+
+TEST(RefereeTest, TheScoreStartsAtStartGoal) {
+  Params p = NoNoise();
+  p.start_goal_l = 2.0;
+  p.start_goal_r = 5.0;
+  const World w = MakeWorld(p, 1);
+  EXPECT_EQ(w.score, (std::array<int, 2>{2, 5}));
+  EXPECT_EQ(MakeWorld(NoNoise(), 1).score, (std::array<int, 2>{0, 0}));
+}
+
 TEST(RefereeFreeKickTest, DuringGoalLAndGoalRTheScorersAreHeldOnTheCircleEveryCycle) {
   // FreeKickRef::analyse clears the kick-off side's opponents in goal_l/r too: the kick-off
   // side is the team that conceded, so every scorer is held 9.15 m + its size from the ball,

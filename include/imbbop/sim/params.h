@@ -110,6 +110,11 @@ enum class ParamCheck { kAny, kPositive, kNonNegative, kUnitInterval, kInteger, 
   X(illegal_defense_width, 40.32, kNonNegative, "m, the area's width")                           \
   X(keepaway, 0.0, kBool, "1: keepaway mode (not simulated: refused)")                           \
   X(drop_ball_time, 100.0, kInteger, "cycles a set play may wait, and a stuck ball may stay")    \
+  X(proper_goal_kicks, 0.0, kBool, "1: a goal kick must leave the penalty area untouched")       \
+  X(max_goal_kicks, 3.0, kInteger, "goal kicks retaken (proper_goal_kicks) before a free kick")  \
+  X(stopped_ball_vel, 0.01, kNonNegative, "m/cycle, a ball slower than this has stopped")        \
+  X(start_goal_l, 0.0, kInteger, "the left team's score at the start")                           \
+  X(start_goal_r, 0.0, kInteger, "the right team's score at the start")                          \
   X(ball_stuck_area, 3.0, kNonNegative, "m, radius the ball must leave to count as moving")      \
   X(ckick_margin, 1.0, kNonNegative, "m, corner-kick spot inset from the corner")                \
   X(kick_off_wait, 100.0, kInteger, "cycles of before_kick_off before a game starts a half")     \

@@ -108,6 +108,7 @@ struct FreeKickRefState {
   int taker_dashes = 0;     // its dash count when it kicked
   int drop_timer = -1;      // cycles until an untaken set play becomes a drop ball, -1 if off
   int fault_counter = 0;    // cycles spent in a free-kick fault
+  int goal_kick_count = 0;  // goal kicks in a row without play_on (proper_goal_kicks)
 };
 
 // TouchRef's memory: the last toucher, the goal-line crossing, the after-goal wait.
