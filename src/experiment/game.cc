@@ -57,6 +57,9 @@ Side ModeSide(PlayMode m) {
     case PlayMode::kIndirectFreeKickLeft:
     case PlayMode::kFoulChargeLeft:
     case PlayMode::kFoulPushLeft:
+    case PlayMode::kPenaltyMissLeft:
+    case PlayMode::kPenaltyScoreLeft:
+    case PlayMode::kIllegalDefenseLeft:
       return Side::kLeft;
     case PlayMode::kKickOffRight:
     case PlayMode::kKickInRight:
@@ -71,6 +74,9 @@ Side ModeSide(PlayMode m) {
     case PlayMode::kIndirectFreeKickRight:
     case PlayMode::kFoulChargeRight:
     case PlayMode::kFoulPushRight:
+    case PlayMode::kPenaltyMissRight:
+    case PlayMode::kPenaltyScoreRight:
+    case PlayMode::kIllegalDefenseRight:
       return Side::kRight;
     default:
       return Side::kNeutral;
@@ -140,6 +146,12 @@ std::string_view GameEventName(GameEventKind kind) {
       return "catch_fault";
     case GameEventKind::kDropBall:
       return "drop_ball";
+    case GameEventKind::kPenaltyScore:
+      return "penalty_score";
+    case GameEventKind::kPenaltyMiss:
+      return "penalty_miss";
+    case GameEventKind::kIllegalDefence:
+      return "illegal_defence";
   }
   return "?";
 }
@@ -262,6 +274,9 @@ void GameRunner::Mark(Before& b) const {
   b.half_time_count = w.referee.time.half_time_count;
   b.stuck_cycles = w.referee.ball_stuck.cycles;
   b.drop_timer = w.referee.free_kick.drop_timer;
+  b.penalty_points = w.referee.penalty.points;
+  b.penalty_taken = w.referee.penalty.taken;
+  b.penalty_taker = w.referee.penalty.last_taker;
   b.n_candidates = w.referee.offside.n_candidates;
   std::copy_n(w.referee.offside.candidates.begin(), b.n_candidates, b.candidates);
   for (int s = 0; s < kMaxPlayers; ++s) {
@@ -377,6 +392,19 @@ void GameRunner::Derive(const Before& b, const Events& ev) {
 
   // the mode the cycle ended in, if new (or the same set play awarded again: its drop-ball
   // timer started again)
+  // a shoot-out penalty decided: from PenaltyRef's counts, since the last one's score or miss
+  // mode can pass within the cycle that ends the game
+  const PenaltyRefState& pen = w.referee.penalty;
+  for (const Side s : {Side::kLeft, Side::kRight}) {
+    const std::size_t i = s == Side::kLeft ? 0 : 1;
+    if (pen.taken[i] <= b.penalty_taken[i]) continue;
+    const bool scored = pen.points[i] > b.penalty_points[i];
+    const int taker = pen.last_taker >= 0 ? pen.last_taker : b.penalty_taker;
+    Add(scored ? GameEventKind::kPenaltyScore : GameEventKind::kPenaltyMiss, s,
+        taker >= 0 && w.players[taker].side == s ? taker : -1, -1,
+        scored ? (i == 0 ? PlayMode::kPenaltyScoreLeft : PlayMode::kPenaltyScoreRight)
+               : (i == 0 ? PlayMode::kPenaltyMissLeft : PlayMode::kPenaltyMissRight));
+  }
   const PlayMode m = w.play_mode;
   const bool again = m == b.mode && IsSetPlay(m) && b.drop_timer >= 0 &&
                      w.referee.free_kick.drop_timer >= b.drop_timer;
@@ -462,6 +490,10 @@ void GameRunner::Derive(const Before& b, const Events& ev) {
       break;
     case PlayMode::kTimeOver:
       Add(GameEventKind::kTimeOver, Side::kNeutral, -1, -1, m);
+      break;
+    case PlayMode::kIllegalDefenseLeft:
+    case PlayMode::kIllegalDefenseRight:
+      Add(GameEventKind::kIllegalDefence, side, -1, -1, m);
       break;
     default:  // play_on; goal_l/r (the goal above); modes of referees the game does not run
       break;

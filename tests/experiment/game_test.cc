@@ -341,6 +341,40 @@ TEST(GameTest, EventsAgreeWithTheWorld) {
   for (std::uint64_t seed = kSeed; seed < kSeed + 4; ++seed) CheckEventsAgreeWithTheWorld(seed);
 }
 
+TEST(GameTest, AShootOutsPenaltiesAreEventsThatAgreeWithItsScore) {
+  // two 10-cycle halves and no extra time: most random games end 0-0 and go to penalties
+  Params params = Params::Rcss19();
+  params.half_time = 1.0;
+  params.nr_extra_halfs = 0.0;
+  ASSERT_NE(params.penalty_shoot_outs, 0.0);
+  int shoot_outs = 0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    SCOPED_TRACE(seed);
+    RandomTeams teams(params, seed);
+    const GameResult r = PlayGame(params, teams.left, teams.right, Seeded(seed));
+    ASSERT_TRUE(r.time_over);
+    const PenaltyRefState& pen = r.world.referee.penalty;
+    if (!pen.started) continue;
+    ++shoot_outs;
+    std::array<int, 2> scored{}, missed{};
+    for (const GameEvent& e : r.events) {
+      if (e.kind != GameEventKind::kPenaltyScore && e.kind != GameEventKind::kPenaltyMiss) {
+        continue;
+      }
+      ASSERT_NE(e.side, Side::kNeutral);
+      const std::size_t i = e.side == Side::kLeft ? 0 : 1;
+      (e.kind == GameEventKind::kPenaltyScore ? scored : missed)[i] += 1;
+      if (e.player >= 0) {
+        EXPECT_EQ(r.world.players[e.player].side, e.side);
+      }
+    }
+    EXPECT_EQ(scored, pen.points);
+    EXPECT_EQ((std::array<int, 2>{scored[0] + missed[0], scored[1] + missed[1]}), pen.taken);
+    EXPECT_GT(pen.taken[0] + pen.taken[1], 0);
+  }
+  EXPECT_GE(shoot_outs, 3) << "of 6 games of two 10-cycle halves";
+}
+
 TEST(GameTest, TheRcgReadsBack) {
   const Params params = GameParams();
   RandomTeams teams(params, kSeed);

@@ -16,8 +16,8 @@
 // The game ends when TimeRef calls time over (with nr_extra_halfs 0: after nr_normal_halfs
 // halves; extra halves after a draw are played the same way), or at a cycle cap, so that no
 // set of parameters can make it run for ever (the cap ends it, GameResult::time_over false). A
-// final draw with penalty_shoot_outs on is played out by PenaltyRef (the penalty modes are not
-// events yet: World::referee.penalty and PenaltyShootOutWinner give the shoot-out's result).
+// final draw with penalty_shoot_outs on is played out by PenaltyRef: each penalty's outcome is
+// an event; World::referee.penalty and PenaltyShootOutWinner give the shoot-out's result.
 //
 // Events are derived from the world before and after each cycle (the play mode, the score, the
 // players' card flags and foul counts, the referee's memory in World::referee), never from
@@ -93,11 +93,15 @@ enum class GameEventKind : std::uint8_t {
   kFreeKickFault,     // free_kick_fault_l/r
   kCatchFault,        // catch_fault_l/r
   kDropBall,          // drop_ball (play goes on at once: the world never rests in it)
+  kPenaltyScore,      // penalty_score_l/r: a shoot-out penalty scored
+  kPenaltyMiss,       // penalty_miss_l/r: a shoot-out penalty missed (or its foul)
+  kIllegalDefence,    // illegal_defense_l/r
 };
 
 // The kind's name: "kick_off", "goal", "offside", "foul", "yellow_card", "red_card", "half_time",
 // "time_extended", "time_over", "kick_in", "corner_kick", "goal_kick", "free_kick",
 // "indirect_free_kick", "goalie_catch", "back_pass", "free_kick_fault", "catch_fault",
+// "penalty_score", "penalty_miss", "illegal_defence",
 // "drop_ball".
 std::string_view GameEventName(GameEventKind kind);
 
@@ -119,6 +123,9 @@ std::string_view GameEventName(GameEventKind kind);
 //   free-kick fault             the offending side      the taker who touched    -
 //                                                       the ball again
 //   catch fault                 the offending side      its goalie               -
+//   penalty score / miss        the taking side         its taker (PenaltyRef's  -
+//                                                       last taker), -1 if none
+//   illegal defence             the offending side      -                        -
 //   half time, time extended    the next kick-off's     -                        -
 //   time over, drop ball        neutral                 -                        -
 // Players are slots (imbbop/sim/slot.h). Where a detail is not exact:
@@ -222,6 +229,8 @@ class GameRunner {
     int half_time_count = 0;
     int stuck_cycles = 0;
     int drop_timer = -1;
+    std::array<int, 2> penalty_points{}, penalty_taken{};  // the shoot-out's counts
+    int penalty_taker = -1;
     OffsideRefState::Candidate candidates[kTeamSize];
     int n_candidates = 0;
     std::array<PlayerMark, kMaxPlayers> players;
