@@ -75,7 +75,8 @@ imbbop_add_layer(sim
   DEPS imbbop::geom)
 imbbop_add_layer(model
   SOURCES src/model/imbbop.cc src/model/ball.cc src/model/estimate.cc src/model/shot.cc
-          src/model/steal.cc src/model/breakaway.cc src/model/kick.cc
+          src/model/steal.cc src/model/breakaway.cc src/model/kick.cc src/model/intercept.cc
+          src/model/pass.cc
   DEPS imbbop::sim)
 # the build list of strategies: FILE here is src/agent/FILE.cc, which registers itself with
 # IMBBOP_REGISTER_STRATEGY(FILE) (src/agent/strategies.h; README "Adding a strategy").

@@ -1,5 +1,6 @@
 // Model throughput: one shot evaluation (both targets), better-shot over 10 teammates,
-// cycles-to-steal, and our-breakaway with 11 teammates and 11 opponents (rcss19).
+// cycles-to-steal, and our-breakaway with 11 teammates and 11 opponents, ideal interception
+// for 11 opponents and the race of 11 v 11, and pass_margin against 11 opponents (rcss19).
 //
 // Each benchmark cycles through 1024 precomputed random situations, so that neither the branch
 // predictor nor a constant-folding compiler sees the same input twice in a row. Every one also
@@ -20,6 +21,8 @@
 #include "imbbop/model/ball.h"
 #include "imbbop/model/breakaway.h"
 #include "imbbop/model/estimate.h"
+#include "imbbop/model/intercept.h"
+#include "imbbop/model/pass.h"
 #include "imbbop/model/shot.h"
 #include "imbbop/model/steal.h"
 #include "imbbop/sim/params.h"
@@ -186,6 +189,112 @@ void BM_OurBreakaway(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_OurBreakaway);
+
+// 11 players over the pitch, a quarter of them unseen for 1-3 cycles
+std::array<model::InterceptPlayer, 11> RandomPlayers(Rng& rng) {
+  std::array<model::InterceptPlayer, 11> v;
+  for (auto& pl : v) {
+    const int unseen = rng.Uniform() < 0.75 ? 0 : 1 + static_cast<int>(rng.Below(3));
+    pl = {{Point(rng, -50.0, 50.0, -32.0, 32.0), unseen}, rng.Uniform(-180.0, 180.0), false};
+  }
+  return v;
+}
+
+// a loose ball anywhere, moving at up to 2.5 m/cycle
+model::BallState RandomBall(Rng& rng) {
+  return {Point(rng, -40.0, 40.0, -25.0, 25.0),
+          Vec2::FromPolar(rng.Uniform(0.0, 2.5), rng.Uniform(-kPi, kPi))};
+}
+
+// runs call on kSituations cases made by make (from an Rng seeded with seed), one per
+// iteration in turn, and reports allocs/iter
+template <class Make, class Call>
+void RunCases(benchmark::State& state, std::uint64_t seed, Make make, Call call) {
+  Rng rng(seed);
+  std::vector<decltype(make(rng))> cases;
+  cases.reserve(kSituations);
+  for (std::size_t k = 0; k < kSituations; ++k) cases.push_back(make(rng));
+  std::size_t i = 0;
+  const std::int64_t allocs = g_allocs.load(std::memory_order_relaxed);
+  for (auto _ : state) call(cases[i++ & (kSituations - 1)]);
+  ReportAllocs(state, allocs);
+  state.SetItemsProcessed(state.iterations());
+}
+
+// InterceptModel::Explain for each of 11 opponents and a loose ball (ns per 11 calls)
+void BM_IdealIntercept11(benchmark::State& state) {
+  struct Case {
+    model::BallState ball;
+    std::array<model::InterceptPlayer, 11> opps;
+  };
+  const model::InterceptModel m(Params::Rcss19());
+  RunCases(
+      state, 6,
+      [](Rng& rng) {
+        return Case{RandomBall(rng), RandomPlayers(rng)};
+      },
+      [&](const Case& c) {
+        for (const model::InterceptPlayer& o : c.opps) {
+          model::InterceptExplain e = m.Explain(o, c.ball);
+          benchmark::DoNotOptimize(e);
+        }
+      });
+}
+BENCHMARK(BM_IdealIntercept11);
+
+// InterceptModel::Race: the fastest of 11 teammates and of 11 opponents (who goes for the ball)
+void BM_InterceptRace11v11(benchmark::State& state) {
+  struct Case {
+    model::BallState ball;
+    std::array<model::InterceptPlayer, 11> mates, opps;
+  };
+  const model::InterceptModel m(Params::Rcss19());
+  RunCases(
+      state, 7,
+      [](Rng& rng) {
+        const model::BallState ball = RandomBall(rng);
+        const auto mates = RandomPlayers(rng);
+        return Case{ball, mates, RandomPlayers(rng)};
+      },
+      [&](const Case& c) {
+        model::InterceptRace r = m.Race(c.mates, c.opps, c.ball);
+        benchmark::DoNotOptimize(r);
+      });
+}
+BENCHMARK(BM_InterceptRace11v11);
+
+// PassModel::Explain against 11 opponents: a 5-35 m pass at a speed that gets there; arg 0
+// kClosestPoint, 1 kFirstReachable
+void BM_PassMargin11(benchmark::State& state) {
+  const Params p = Params::Rcss19();
+  struct Case {
+    model::PassInput in;
+    std::array<model::InterceptPlayer, 11> opps;
+  };
+  model::PassOptions o;
+  o.rule = state.range(0) == 0 ? model::BlockingRule::kClosestPoint
+                               : model::BlockingRule::kFirstReachable;
+  const model::PassModel m(p, o);
+  RunCases(
+      state, 8,
+      [&](Rng& rng) {
+        Case c;
+        c.in.ball = Point(rng, -40.0, 40.0, -25.0, 25.0);
+        const double d = rng.Uniform(5.0, 35.0);
+        c.in.reception = c.in.ball + Vec2::FromPolar(d, rng.Uniform(-kPi, kPi));
+        c.in.speed = rng.Uniform(std::max(1.0, 1.3 * d * (1.0 - p.ball_decay)), 2.7);
+        c.in.receiver = {model::AgentEstimate::Exact(c.in.reception), 0.0, false};
+        c.opps = RandomPlayers(rng);
+        return c;
+      },
+      [&](const Case& c) {
+        model::PassInput in = c.in;
+        in.opponents = c.opps;
+        model::PassExplain e = m.Explain(in);
+        benchmark::DoNotOptimize(e);
+      });
+}
+BENCHMARK(BM_PassMargin11)->Arg(0)->Arg(1)->ArgName("first_reachable");
 
 }  // namespace
 }  // namespace imbbop

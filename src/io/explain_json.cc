@@ -74,4 +74,39 @@ Json BreakawayJson(const model::BreakawayExplain& e, const model::BreakawayCone&
           {"cone_half_angle_deg", Rad2Deg(cone.half_angle())}};
 }
 
+Json InterceptJson(const model::InterceptExplain& e) {
+  return {{"t_cycles", CyclesJson(e.cycles)},
+          {"reachable", e.reachable()},
+          {"interception_point", PointJson(e.point)},
+          {"ball_velocity", PointJson(e.ball_vel)},
+          {"player_best_case", PointJson(e.player)},
+          {"reach_m", e.reach},
+          {"distance_m", e.distance},
+          {"player_cycles", CyclesJson(e.player_cycles)}};
+}
+
+Json PassJson(const model::PassExplain& e) {
+  Json opps = Json::array();
+  for (std::size_t i = 0; i < e.count; ++i) {
+    const model::PassOpponentExplain& o = e.opponents[i];
+    opps.push_back({{"opponent_best_case", PointJson(o.opponent)},
+                    {"blocking_point", PointJson(o.blocking_point)},
+                    {"T_cycles", CyclesJson(o.ball_cycles)},
+                    {"t_cycles", CyclesJson(o.opponent_cycles)},
+                    {"lead_cycles", CyclesJson(o.lead())},
+                    {"in_time", o.in_time}});
+  }
+  return {{"reception_point", PointJson(e.reception)},
+          {"reaches_reception", e.reaches_reception},
+          {"T_cycles", CyclesJson(e.ball_cycles)},
+          {"receiver_best_case", PointJson(e.receiver)},
+          {"receiver_cycles", CyclesJson(e.receiver_cycles)},
+          {"receiver_in_time", e.receiver_in_time()},
+          {"opponents", std::move(opps)},
+          {"worst", e.worst >= 0 ? Json(e.worst) : Json(nullptr)},
+          {"pass_margin_cycles", CyclesJson(e.pass_margin)},
+          {"threshold_cycles", e.threshold},
+          {"safe", e.safe()}};
+}
+
 }  // namespace imbbop::io

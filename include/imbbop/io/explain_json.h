@@ -10,6 +10,8 @@
 
 #include "imbbop/geom/vec2.h"
 #include "imbbop/model/breakaway.h"
+#include "imbbop/model/intercept.h"
+#include "imbbop/model/pass.h"
 #include "imbbop/model/shot.h"
 #include "imbbop/model/steal.h"
 
@@ -48,5 +50,16 @@ Json StealJson(const model::StealExplain& e, std::string_view opponent = "oppone
 // controlling opponent in the key (the shot command's is "goalie").
 Json BreakawayJson(const model::BreakawayExplain& e, const model::BreakawayCone& cone,
                    std::string_view opponent = "opponent");
+
+// ideal interception: t_cycles (ideal_intercept_cycles, null if never), reachable,
+// interception_point, ball_velocity (m/cycle), player_best_case, reach_m, distance_m,
+// player_cycles.
+Json InterceptJson(const model::InterceptExplain& e);
+
+// pass_margin: reception_point, reaches_reception, T_cycles (the ball's to the reception point),
+// receiver_best_case, receiver_cycles, receiver_in_time, opponents (each: opponent_best_case,
+// blocking_point, T_cycles, t_cycles, lead_cycles = t - T, in_time), worst (index or null),
+// pass_margin_cycles, threshold_cycles, safe.
+Json PassJson(const model::PassExplain& e);
 
 }  // namespace imbbop::io
