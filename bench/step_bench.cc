@@ -48,9 +48,10 @@ bool Cycle(const Params& params, World& w, Commands& cmds, std::int64_t cycle) {
 }
 
 // The first benchmark, kept as it was so that its numbers stay comparable: one endless game,
-// rcss19 noise on. Beyond the normal time (6,000 cycles) a draw goes to extra time and then
-// waits for a penalty shoot-out while the clock runs on, so most of what it measures is a
-// game's state that no game reaches (BM_StepGame below does not have this).
+// rcss19 noise on. Beyond the normal time (6,000 cycles) a draw goes to extra time and then to
+// the penalty shoot-out, which the trainer's restarts turn back into play_on with the clock
+// running on, so most of what it measures is a game's state that no game reaches (BM_StepGame
+// below does not have this).
 void BM_Step(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const Params params = Params::Rcss19();

@@ -21,12 +21,6 @@ std::string SideName(Side s) {
   return s == Side::kLeft ? "left" : "right";
 }
 
-// the cycles of a normal and an extra half, as TimeRef counts them (ServerParam's half-time
-// scaler: round(s * 1000 / simulator_step))
-int HalfCycles(const Params& params, double seconds) {
-  return static_cast<int>(seconds * (1000.0 / params.simulator_step) + 0.5);
-}
-
 // the connect_wait a server.conf gave (params.other), or rcssserver's default
 int ConnectWaitOf(const Params& params) {
   for (const auto& [key, value] : params.other) {
@@ -41,37 +35,27 @@ int ConnectWaitOf(const Params& params) {
   return kDefaultConnectWait;
 }
 
-// which side a mode's _l / _r names (kNeutral for the others)
+// which side a mode's _l / _r names (kNeutral for the others): the set plays' taking side
+// (SetPlaySide), else the side the stoppage names
 Side ModeSide(PlayMode m) {
+  if (const Side s = SetPlaySide(m); s != Side::kNeutral) return s;
   switch (m) {
-    case PlayMode::kKickOffLeft:
-    case PlayMode::kKickInLeft:
-    case PlayMode::kFreeKickLeft:
-    case PlayMode::kCornerKickLeft:
-    case PlayMode::kGoalKickLeft:
     case PlayMode::kAfterGoalLeft:
     case PlayMode::kOffsideLeft:
     case PlayMode::kBackPassLeft:
     case PlayMode::kFreeKickFaultLeft:
     case PlayMode::kCatchFaultLeft:
-    case PlayMode::kIndirectFreeKickLeft:
     case PlayMode::kFoulChargeLeft:
     case PlayMode::kFoulPushLeft:
     case PlayMode::kPenaltyMissLeft:
     case PlayMode::kPenaltyScoreLeft:
     case PlayMode::kIllegalDefenseLeft:
       return Side::kLeft;
-    case PlayMode::kKickOffRight:
-    case PlayMode::kKickInRight:
-    case PlayMode::kFreeKickRight:
-    case PlayMode::kCornerKickRight:
-    case PlayMode::kGoalKickRight:
     case PlayMode::kAfterGoalRight:
     case PlayMode::kOffsideRight:
     case PlayMode::kBackPassRight:
     case PlayMode::kFreeKickFaultRight:
     case PlayMode::kCatchFaultRight:
-    case PlayMode::kIndirectFreeKickRight:
     case PlayMode::kFoulChargeRight:
     case PlayMode::kFoulPushRight:
     case PlayMode::kPenaltyMissRight:
@@ -85,23 +69,7 @@ Side ModeSide(PlayMode m) {
 
 // the set plays: a taker kicks them off (FreeKickRef's drop-ball timer runs in them)
 bool IsSetPlay(PlayMode m) {
-  switch (m) {
-    case PlayMode::kKickOffLeft:
-    case PlayMode::kKickOffRight:
-    case PlayMode::kKickInLeft:
-    case PlayMode::kKickInRight:
-    case PlayMode::kFreeKickLeft:
-    case PlayMode::kFreeKickRight:
-    case PlayMode::kCornerKickLeft:
-    case PlayMode::kCornerKickRight:
-    case PlayMode::kGoalKickLeft:
-    case PlayMode::kGoalKickRight:
-    case PlayMode::kIndirectFreeKickLeft:
-    case PlayMode::kIndirectFreeKickRight:
-      return true;
-    default:
-      return false;
-  }
+  return SetPlaySide(m) != Side::kNeutral;
 }
 
 }  // namespace
@@ -252,12 +220,11 @@ GameRunner::GameRunner(const Params& params, const GameTeam& left, const GameTea
   } else {
     const std::int64_t halves = std::max(0, static_cast<int>(params_.nr_normal_halfs)) +
                                 std::max(0, static_cast<int>(params_.nr_extra_halfs));
-    const std::int64_t length =
-        std::int64_t{std::max(0, HalfCycles(params_, params_.half_time))} *
-            std::max(0, static_cast<int>(params_.nr_normal_halfs)) +
-        std::int64_t{std::max(0, HalfCycles(params_, params_.extra_half_time))} *
-            std::max(0, static_cast<int>(params_.nr_extra_halfs)) +
-        2 * halves * std::max(kick_off_wait_, connect_wait_);
+    const std::int64_t length = std::int64_t{std::max(0, params_.half_time_cycles())} *
+                                    std::max(0, static_cast<int>(params_.nr_normal_halfs)) +
+                                std::int64_t{std::max(0, params_.extra_half_time_cycles())} *
+                                    std::max(0, static_cast<int>(params_.nr_extra_halfs)) +
+                                2 * halves * std::max(kick_off_wait_, connect_wait_);
     max_cycles_ = std::max<std::int64_t>(10000, 10 * length);
   }
   See(world_.play_mode);
@@ -504,10 +471,9 @@ void GameRunner::StartKickOffIfDue() {
   // Stadium::checkAutoMode: counted after each step while the world waits before a kick-off
   // and the game is not over
   World& w = world_;
-  const std::int64_t maximum = std::int64_t{HalfCycles(params_, params_.half_time)} *
-                                   static_cast<int>(params_.nr_normal_halfs) +
-                               std::int64_t{HalfCycles(params_, params_.extra_half_time)} *
-                                   static_cast<int>(params_.nr_extra_halfs);
+  const std::int64_t maximum =
+      std::int64_t{params_.half_time_cycles()} * static_cast<int>(params_.nr_normal_halfs) +
+      std::int64_t{params_.extra_half_time_cycles()} * static_cast<int>(params_.nr_extra_halfs);
   if (w.play_mode != PlayMode::kBeforeKickOff || w.time >= maximum) {
     kick_off_count_ = kick_off_wait_;
     connect_count_ = connect_wait_;

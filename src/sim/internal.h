@@ -23,11 +23,6 @@ void PlaceBall(const Params& params, World& world, PlayMode mode, Side side, Vec
 // Moves every enabled player outside the pitch plus its margin to the nearest edge.
 void PlacePlayersInField(World& world);
 
-// ServerParam::halfTime() / extraHalfTime(): the parameters' seconds in cycles
-// (round(s * 1000 / simulator_step), 3000 and 1000 at the defaults; referee_time.cc).
-int HalfTimeCycles(const Params& params);
-int ExtraHalfTimeCycles(const Params& params);
-
 // --- referee hooks (referee.cc) ---
 void RefereeBallTouched(const Params& params, World& world, int slot);
 void RefereeKickTaken(const Params& params, World& world, int slot, Events* events);

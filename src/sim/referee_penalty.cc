@@ -17,10 +17,6 @@ namespace {
 
 constexpr int kMaxPlayer = 11;  // MAX_PLAYER: a full set of takers starts again
 
-PlayMode Mode(Side s, PlayMode left, PlayMode right) {
-  return ForSide(s, left, right);
-}
-
 bool IsSetup(PlayMode m) {
   return m == PlayMode::kPenaltySetupLeft || m == PlayMode::kPenaltySetupRight;
 }
@@ -64,14 +60,15 @@ void Init(const Params& params, World& w) {
   r.taker_side = Opponent(r.taker_side);
   const double x = -Sign(r.pen_side) * (kHalfLength - params.pen_dist_x);
   PlaceBall(params, w,
-            Mode(r.taker_side, PlayMode::kPenaltySetupLeft, PlayMode::kPenaltySetupRight),
+            ForSide(r.taker_side, PlayMode::kPenaltySetupLeft, PlayMode::kPenaltySetupRight),
             Side::kNeutral, {x, 0.0});
 }
 
 // PenaltyRef::penalty_score (referee.cpp:3666)
 void Score(const Params& params, World& w, Side side) {
   PenaltyRefState& r = w.referee.penalty;
-  ChangePlayMode(params, w, Mode(side, PlayMode::kPenaltyScoreLeft, PlayMode::kPenaltyScoreRight));
+  ChangePlayMode(params, w,
+                 ForSide(side, PlayMode::kPenaltyScoreLeft, PlayMode::kPenaltyScoreRight));
   ++r.points[TeamIndex(side)];  // Team::setPenaltyScore
   ++r.taken[TeamIndex(side)];
   ++r.nr_taken;
@@ -81,7 +78,7 @@ void Score(const Params& params, World& w, Side side) {
 // PenaltyRef::penalty_miss (referee.cpp:3685)
 void Miss(const Params& params, World& w, Side side) {
   PenaltyRefState& r = w.referee.penalty;
-  ChangePlayMode(params, w, Mode(side, PlayMode::kPenaltyMissLeft, PlayMode::kPenaltyMissRight));
+  ChangePlayMode(params, w, ForSide(side, PlayMode::kPenaltyMissLeft, PlayMode::kPenaltyMissRight));
   ++r.nr_taken;
   ++r.taken[TeamIndex(side)];  // Team::setPenaltyMiss
   CheckScore(params, w);
@@ -346,12 +343,12 @@ void Start(const Params& params, World& w) {
       w.score[0] != w.score[1]) {
     return;
   }
-  const int half = HalfTimeCycles(params);
+  const int half = params.half_time_cycles();
   const int normal_halves = static_cast<int>(params.nr_normal_halfs);
   const int extra_halves = static_cast<int>(params.nr_extra_halfs);
   const bool over =
       half < 0 ? normal_halves + extra_halves == 0
-               : w.time >= half * normal_halves + ExtraHalfTimeCycles(params) * extra_halves;
+               : w.time >= half * normal_halves + params.extra_half_time_cycles() * extra_halves;
   if (!over) return;
   r.pen_side = w.rng.Uniform() < 0.5 ? Side::kLeft : Side::kRight;  // the goal
   w.ball_catcher = -1;
@@ -451,7 +448,8 @@ void KickTaken(const Params& params, World& w, int slot, double /*accel*/) {
     int n = 0;
     for (unsigned b = set; b != 0; b &= b - 1) ++n;
     if (n == kMaxPlayer) set = 0;
-    ChangePlayMode(params, w, Mode(s, PlayMode::kPenaltyTakenLeft, PlayMode::kPenaltyTakenRight));
+    ChangePlayMode(params, w,
+                   ForSide(s, PlayMode::kPenaltyTakenLeft, PlayMode::kPenaltyTakenRight));
   } else if (!IsTaken(w.play_mode)) {
     PlaceBall(params, w, PlayMode::kNull, r.pen_side, w.ball.pos);
   }

@@ -10,15 +10,6 @@
 
 namespace imbbop::detail {
 
-// ServerParam::getHalfTimeScaler: 1000 / simulator_step (slow_down_factor 1)
-int HalfTimeCycles(const Params& params) {
-  return static_cast<int>(params.half_time * (1000.0 / params.simulator_step) + 0.5);
-}
-
-int ExtraHalfTimeCycles(const Params& params) {
-  return static_cast<int>(params.extra_half_time * (1000.0 / params.simulator_step) + 0.5);
-}
-
 namespace time_ref {
 namespace {
 
@@ -38,10 +29,10 @@ void CallHalfTime(const Params& params, World& w, int count) {
   w.ball_catcher = -1;
   PlaceBall(params, w, PlayMode::kBeforeKickOff, side, {0.0, 0.0});
   if (count < normal_halves) {
-    w.time = HalfTimeCycles(params) * count;
+    w.time = params.half_time_cycles() * count;
   } else {
-    w.time = HalfTimeCycles(params) * normal_halves +
-             ExtraHalfTimeCycles(params) * (count - normal_halves);
+    w.time = params.half_time_cycles() * normal_halves +
+             params.extra_half_time_cycles() * (count - normal_halves);
   }
   // only the stamina capacity comes back, at the start of the extra halves
   if (count == normal_halves) {
@@ -58,14 +49,14 @@ void CallHalfTime(const Params& params, World& w, int count) {
 void Analyse(const Params& params, World& w, Events&) {
   const PlayMode pm = w.play_mode;
   if (pm == PlayMode::kBeforeKickOff || pm == PlayMode::kTimeOver || IsStoppage(pm)) return;
-  const int half = HalfTimeCycles(params);
+  const int half = params.half_time_cycles();
   if (half <= 0) return;  // no halves: time is ignored
   const int normal_halves = static_cast<int>(params.nr_normal_halfs);
   // within the first half nothing below can happen (every limit is a whole half or more)
   if (w.time < half && normal_halves >= 1) return;
   int& count = w.referee.time.half_time_count;
   const int normal = half * normal_halves;
-  const int extra = ExtraHalfTimeCycles(params);
+  const int extra = params.extra_half_time_cycles();
   const int maximum = normal + extra * static_cast<int>(params.nr_extra_halfs);
   const bool level = w.score[0] == w.score[1];
   if (w.time >= maximum) {

@@ -599,6 +599,15 @@ bool TackleIgnored(PlayMode m) {
   }
 }
 
+// a kick's or a tackle's noise: a length in [0, max_rand) in a random direction (the draws in
+// this order: Player::kick, Player::tackle)
+Vec2 KickNoise(Rng& rng, double max_rand) {
+  const double len = rng.Uniform(0.0, max_rand);
+  Vec2 dir;
+  rng.UnitVector(dir.x, dir.y);
+  return dir * len;
+}
+
 // Player::tackle (protocol >= 12): the command is taken whatever happens and bans the body
 // commands for tackle_cycles; the ball, if within the tackle area, is taken with the
 // probability 1 - ((x / tackle_dist)^e + (|y| / tackle_width)^e) in the body's frame
@@ -645,10 +654,7 @@ void Tackle(const Params& params, World& w, int slot, const BodyCommand& cmd,
     const double speed_rate =
         0.5 + 0.5 * (w.ball.vel.r() / (params.ball_speed_max * params.ball_decay));
     const double max_rand = params.kick_rand * params.tackle_rand_factor * (pos_rate + speed_rate);
-    const double len = w.rng.Uniform(0.0, max_rand);
-    Vec2 noise_dir;
-    w.rng.UnitVector(noise_dir.x, noise_dir.y);
-    accel += noise_dir * len;
+    accel += KickNoise(w.rng, max_rand);
   }
   // Stadium::tackleTaken
   w.ball_catcher = -1;
@@ -713,10 +719,7 @@ bool ApplyBody(const Params& params, World& w, int slot, const BodyCommand& cmd,
             0.5 + 0.5 * (w.ball.vel.r() / (params.ball_speed_max * params.ball_decay));
         const double max_rand =
             params.kick_rand * (power / params.maxpower) * (pos_rate + speed_rate);
-        const double len = w.rng.Uniform(0.0, max_rand);
-        Vec2 noise_dir;
-        w.rng.UnitVector(noise_dir.x, noise_dir.y);
-        accel += noise_dir * len;
+        accel += KickNoise(w.rng, max_rand);
       }
       // Stadium::kickTaken
       w.ball_catcher = -1;
@@ -823,8 +826,8 @@ void TrainerChangeMode(const Params& params, World& w, PlayMode mode) {
 
 // Stadium::kickOff (keepaway mode is not simulated)
 void TrainerStart(const Params& params, World& w) {
-  const int half = detail::HalfTimeCycles(params);
-  const int extra = detail::ExtraHalfTimeCycles(params);
+  const int half = params.half_time_cycles();
+  const int extra = params.extra_half_time_cycles();
   const int normal = half * static_cast<int>(params.nr_normal_halfs);
   const bool half_start = half <= 0 || (w.time <= normal && w.time % half == 0) ||
                           (w.time > normal && extra > 0 && (w.time - normal) % extra == 0);

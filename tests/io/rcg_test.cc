@@ -15,6 +15,7 @@
 
 #include "imbbop/io/server_conf.h"
 #include "imbbop/sim/step.h"
+#include "small_game.h"
 
 namespace imbbop::io {
 namespace {
@@ -100,29 +101,10 @@ struct Game {
   std::vector<World> written;
 
   void Run(RcgWriter& out) {
-    World w = MakeWorld(params, 7);
-    AddPlayer(params, w, Side::kLeft, 1, false, {-0.5, 0.0}, 0.0);
-    AddPlayer(params, w, Side::kLeft, 2, false, {-10.0, 5.0}, 45.0);
-    AddPlayer(params, w, Side::kRight, 1, true, {40.0, 0.0}, 180.0);
-    const auto write = [&] {
+    test::PlaySmallGame(params, [&](const World& w) {
       out.Write(w);
       written.push_back(w);
-    };
-    write();  // before_kick_off
-    TrainerChangeMode(params, w, PlayMode::kKickOffLeft);
-    write();
-    ApplyBody(params, w, SlotOf(Side::kLeft, 1), BodyCommand::Kick(80.0, 10.0));
-    Step(params, w);
-    write();
-    for (int i = 0; i < 8; ++i) {
-      ApplyBody(params, w, SlotOf(Side::kLeft, 1), BodyCommand::Dash(100.0, 0.0));
-      ApplyBody(params, w, SlotOf(Side::kLeft, 2), BodyCommand::Turn(-30.0));
-      ApplyTurnNeck(params, w, SlotOf(Side::kLeft, 2), 20.0);
-      ApplyBody(params, w, SlotOf(Side::kRight, 1), BodyCommand::Dash(60.0, 0.0));
-      Step(params, w);
-      if (i == 5) w.score[0] = 1;
-      write();
-    }
+    });
   }
 };
 

@@ -219,6 +219,20 @@ struct Params {
   double kickable_area() const {
     return player_size + ball_size + kickable_margin;
   }
+  // Cycles of a normal half: half_time (s) scaled as ServerParam::getHalfTimeScaler does
+  // (1000 / simulator_step, rounded).
+  int half_time_cycles() const {
+    return SecondsToCycles(half_time);
+  }
+  // Cycles of an extra half (extra_half_time, s).
+  int extra_half_time_cycles() const {
+    return SecondsToCycles(extra_half_time);
+  }
+
+ private:
+  int SecondsToCycles(double seconds) const {
+    return static_cast<int>(seconds * (1000.0 / simulator_step) + 0.5);
+  }
 };
 
 // Two-sided description of a value that fails a check, e.g. "must be > 0".
