@@ -19,8 +19,8 @@ constexpr std::array<Line, 11> kLines = {Line::kGoalie,   Line::kDefense,  Line:
                                          Line::kForward,  Line::kForward};
 
 // the default shift rule and range of a line (ours)
-Role LineDefaults(Line line) {
-  Role r;
+HomeRole LineDefaults(Line line) {
+  HomeRole r;
   r.line = line;
   switch (line) {
     case Line::kGoalie:
@@ -87,12 +87,12 @@ std::string Where(Vec2 p) {
   return "(" + std::to_string(p.x) + ", " + std::to_string(p.y) + ")";
 }
 
-[[noreturn]] void Fail(int unum, const Role& r, const std::string& what) {
+[[noreturn]] void Fail(int unum, const HomeRole& r, const std::string& what) {
   throw std::invalid_argument("formation role " + std::to_string(unum) + " (" + LineName(r.line) +
                               "): " + what);
 }
 
-void Validate(int unum, const Role& r) {
+void Validate(int unum, const HomeRole& r) {
   if ((unum == 1) != (r.line == Line::kGoalie)) {
     Fail(unum, r, "role 1 and only role 1 must be the goalie");
   }
@@ -135,14 +135,14 @@ const char* LineName(Line line) {
   return "?";
 }
 
-Formation::Formation(const std::array<Role, 11>& roles) : roles_(roles) {
+Formation::Formation(const std::array<HomeRole, 11>& roles) : roles_(roles) {
   for (int u = 1; u <= 11; ++u) Validate(u, roles_[static_cast<std::size_t>(u - 1)]);
 }
 
 Formation Formation::FromHomes(const std::array<Vec2, 11>& homes) {
-  std::array<Role, 11> roles;
+  std::array<HomeRole, 11> roles;
   for (std::size_t i = 0; i < roles.size(); ++i) {
-    Role r = LineDefaults(kLines[i]);
+    HomeRole r = LineDefaults(kLines[i]);
     r.home = homes[i];
     // the range widened to hold the home (a home off the pitch is caught by the validation)
     if (std::isfinite(r.home.x) && std::isfinite(r.home.y)) {
@@ -162,7 +162,7 @@ Formation Formation::CMUnitedLike() {
   return FromHomes(kHomes);
 }
 
-const Role& Formation::role(int unum) const {
+const HomeRole& Formation::role(int unum) const {
   if (unum < 1 || unum > 11) {
     throw std::out_of_range("formation: unum " + std::to_string(unum) + " is not 1..11");
   }
@@ -170,7 +170,7 @@ const Role& Formation::role(int unum) const {
 }
 
 Vec2 Formation::Position(int unum, Vec2 ball) const {
-  const Role& r = role(unum);
+  const HomeRole& r = role(unum);
   // a ball off the pitch (out of play) counts as on its edge
   const double bx = std::clamp(ball.x, -kHalfLength, kHalfLength);
   const double by = std::clamp(ball.y, -kHalfWidth, kHalfWidth);
@@ -179,7 +179,7 @@ Vec2 Formation::Position(int unum, Vec2 ball) const {
 }
 
 Vec2 Formation::KickOffPosition(int unum, bool we_kick_off) const {
-  const Role& r = role(unum);
+  const HomeRole& r = role(unum);
   return we_kick_off ? r.kick_off_attack : r.kick_off_defend;
 }
 

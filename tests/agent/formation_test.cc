@@ -235,7 +235,7 @@ TEST(FormationTest, ValidationNamesTheRole) {
   off[0] = {0.0, std::nan("")};
   EXPECT_NE(message([&] { Formation::FromHomes(off); }).find("role 1 (goalie)"), std::string::npos);
 
-  std::array<Role, 11> roles;
+  std::array<HomeRole, 11> roles;
   for (int u = 1; u <= 11; ++u) roles[static_cast<std::size_t>(u - 1)] = d.role(u);
   EXPECT_NO_THROW(Formation{roles});
   auto bad = roles;

@@ -27,7 +27,7 @@ enum class Line { kGoalie, kDefense, kMidfield, kForward };
 const char* LineName(Line line);
 
 // One role: its home, how it shifts with the ball, and its kick-off positions (own frame, m).
-struct Role {
+struct HomeRole {
   Line line = Line::kMidfield;  // the line the role belongs to
   Vec2 home;                    // m, the position with the ball at the centre spot
   Vec2 shift;                   // fractions (0..1) of the ball's x and y added to home
@@ -50,7 +50,7 @@ class Formation {
   // position in the opponents' half (x > 0) or, defending, within kKickOffMinDistance of the
   // centre, an empty range or a home outside it, a shift fraction outside [0, 1], or a goalie
   // that is not role 1. Lines are not checked to stay ordered (CMUnitedLike()'s are, tested).
-  explicit Formation(const std::array<Role, 11>& roles);
+  explicit Formation(const std::array<HomeRole, 11>& roles);
 
   // A 4-3-3 with the default shift rule, ranges and kick-off positions of CMUnitedLike() but
   // the given home positions (own frame, m) for unums 1..11, each line's range widened to hold
@@ -61,7 +61,7 @@ class Formation {
   static Formation CMUnitedLike();
 
   // The role of unum (1..11); throws std::out_of_range otherwise.
-  const Role& role(int unum) const;
+  const HomeRole& role(int unum) const;
 
   // unum's position (own frame, m) for the ball at ball (own frame, m): home + shift * ball,
   // clamped to the role's range (which lies on the pitch); a ball off the pitch counts as on
@@ -73,7 +73,7 @@ class Formation {
   Vec2 KickOffPosition(int unum, bool we_kick_off) const;
 
  private:
-  std::array<Role, 11> roles_;
+  std::array<HomeRole, 11> roles_;
 };
 
 // A point of side's own frame in global coordinates (m): mirrored for the right side.
