@@ -94,7 +94,8 @@ file(CONFIGURE OUTPUT ${PROJECT_BINARY_DIR}/generated/agent/strategy_list.inc
      CONTENT "${IMBBOP_STRATEGY_LIST}" @ONLY)
 imbbop_add_layer(agent
   SOURCES src/agent/belief.cc src/agent/world_model.cc src/agent/skills.cc src/agent/strategy.cc src/agent/striker.cc
-          src/agent/formation.cc
+          src/agent/formation.cc src/agent/team.cc src/agent/team_player.cc
+          src/agent/team_goalie.cc
           src/agent/goalie.cc src/agent/random_agent.cc ${IMBBOP_STRATEGY_SOURCES}
   DEPS imbbop::model)
 target_include_directories(imbbop_agent PRIVATE
