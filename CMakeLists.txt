@@ -113,7 +113,7 @@ imbbop_add_layer(experiment
   SOURCES src/experiment/stats.cc src/experiment/breakaway.cc src/experiment/findings.cc
           src/experiment/results.cc src/experiment/report.cc src/experiment/trials.cc
           src/experiment/result_set.cc src/experiment/trial_replays.cc src/experiment/annotate.cc
-          src/experiment/game.cc
+          src/experiment/game.cc src/experiment/match.cc src/experiment/games.cc
   DEPS imbbop::agent imbbop::io PRIVATE fmt::fmt)
 
 install(DIRECTORY include/imbbop DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
@@ -140,12 +140,17 @@ if(IMBBOP_TOOLS)
     tools/imbbop/main.cc tools/imbbop/cmd_demo.cc tools/imbbop/cmd_params.cc
     tools/imbbop/cmd_conformance.cc tools/imbbop/cmd_shot.cc
     tools/imbbop/cmd_breakaway.cc tools/imbbop/cmd_reproduce.cc tools/imbbop/python.cc
-    tools/imbbop/sim_options.cc tools/imbbop/cmd_view.cc)
+    tools/imbbop/sim_options.cc tools/imbbop/cmd_view.cc tools/imbbop/cmd_match.cc
+    tools/imbbop/cmd_games.cc)
   # the figure script, embedded so that an installed imbbop needs no source tree
   file(READ ${PROJECT_SOURCE_DIR}/scripts/figure2.py IMBBOP_FIGURE2_PY)
   file(WRITE ${PROJECT_BINARY_DIR}/generated/figure2_py.h
        "// generated from scripts/figure2.py\n#pragma once\ninline constexpr const char* kFigure2Script = R\"PY(${IMBBOP_FIGURE2_PY})PY\";\n")
   set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scripts/figure2.py)
+  file(READ ${PROJECT_SOURCE_DIR}/scripts/table1.py IMBBOP_TABLE1_PY)
+  file(WRITE ${PROJECT_BINARY_DIR}/generated/table1_py.h
+       "// generated from scripts/table1.py\n#pragma once\ninline constexpr const char* kTable1Script = R\"PY(${IMBBOP_TABLE1_PY})PY\";\n")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/scripts/table1.py)
   # the replay viewer's page, script and styles (imbbop view inlines them into every page)
   set(IMBBOP_VIEWER_ASSETS "// generated from tools/imbbop/view/\n#pragma once\n")
   foreach(asset html css js)

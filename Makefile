@@ -23,9 +23,10 @@ configure: setup $(BUILD)/CMakeCache.txt
 build: configure
 	cmake --build $(BUILD) -j $(JOBS)
 
-# the main job: the paper's breakaway study reproduced (table, out/report.md, out/figure2.png)
+# the main job: the paper's breakaway study and its Table 1 reproduced (tables, out/report.md,
+# out/figure2.png, out/table1.png)
 run: build
-	./$(BUILD)/imbbop reproduce --out out
+	./$(BUILD)/imbbop reproduce --out out --table1
 
 # the fuzz targets' smoke run first (skipped without clang), so ctest's summary closes the output
 test: build

@@ -2,7 +2,8 @@
 // (experiment/game.h), and of its parts: the game loop alone (every seat's world model and
 // agent, then the step: agent::PlayCycle) and the step alone (the same game's commands,
 // replayed). Each plays rcss19 games of two halves to time over (no extra halves, no penalty
-// shoot-out), one after another.
+// shoot-out), one after another. And whole matches of the teams of eleven (experiment/match.h:
+// PlayMatch, teams built, played and summarised), a game per iteration.
 #include <benchmark/benchmark.h>
 
 #include <cstdint>
@@ -13,7 +14,9 @@
 
 #include "imbbop/agent/game_loop.h"
 #include "imbbop/agent/random_agent.h"
+#include "imbbop/agent/team.h"
 #include "imbbop/experiment/game.h"
+#include "imbbop/experiment/match.h"
 #include "imbbop/sim/params.h"
 #include "imbbop/sim/step.h"
 
@@ -186,6 +189,36 @@ void BM_Step22Random(benchmark::State& state) {
   state.counters["cycles/game"] = static_cast<double>(rec.commands.size());
 }
 BENCHMARK(BM_Step22Random);
+
+// One whole match per iteration (MakeTeam for both sides, the game to time over, the
+// statistics with their lists, as `imbbop match` plays it): the paper's era1999 parameters with
+// no extra halves, so every game is two halves of 3,000 cycles (plus the kick-off waits); each
+// iteration the next world seed. The target: 0.2 s a game or less on one core.
+void BM_Match(benchmark::State& state, const char* left, const char* right) {
+  Params params = Params::Era1999();
+  params.nr_extra_halfs = 0;
+  const agent::TeamSpec l = agent::ParseTeam(left), r = agent::ParseTeam(right);
+  experiment::MatchOptions o;
+  std::int64_t cycles = 0, games = 0, goals = 0;
+  for (auto _ : state) {
+    o.seed = static_cast<std::uint64_t>(games) + 1;
+    const experiment::MatchResult m = experiment::PlayMatch(params, l, r, o);
+    if (!m.time_over) state.SkipWithError("a match did not reach time over");
+    cycles += m.cycles;
+    goals += m.score[0] + m.score[1];
+    ++games;
+  }
+  state.counters["cycles/s"] =
+      benchmark::Counter(static_cast<double>(cycles), benchmark::Counter::kIsRate);
+  state.counters["games/s"] =
+      benchmark::Counter(static_cast<double>(games), benchmark::Counter::kIsRate);
+  if (games > 0) {
+    state.counters["cycles/game"] = static_cast<double>(cycles) / static_cast<double>(games);
+    state.counters["goals/game"] = static_cast<double>(goals) / static_cast<double>(games);
+  }
+}
+BENCHMARK_CAPTURE(BM_Match, cmu99_vs_cmu98, "cmu99", "cmu98")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Match, cmu98_vs_cmu98, "cmu98", "cmu98")->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace imbbop

@@ -383,6 +383,7 @@ Report BuildReport(const ReportInput& in) {
     }
   }
 
+  md += in.games_markdown;
   md += "## What differs from the paper\n\n";
   {
     const std::size_t ng = p.config.goalies.size();

@@ -13,13 +13,15 @@
 #include <fmt/ranges.h>
 #include <nlohmann/json.hpp>
 
-#include "commands.h"
 #include "checks.h"
+#include "commands.h"
 #include "created_dirs.h"
 #include "figure2_py.h"
+#include "games_output.h"
 #include "imbbop/agent/strategy.h"
 #include "imbbop/experiment/breakaway.h"
 #include "imbbop/experiment/findings.h"
+#include "imbbop/experiment/games.h"
 #include "imbbop/experiment/report.h"
 #include "imbbop/experiment/result_set.h"
 #include "imbbop/experiment/results.h"
@@ -79,7 +81,12 @@ void AddReproduce(CLI::App& app) {
       "profile). Writes DIR/reproduce.json (the source of truth), one CSV per study and sweep,\n"
       "study, DIR/figure2.png (goal rates with Wilson 95% intervals) and DIR/report.md, which\n"
       "tests each of the paper's findings (supported / contradicted / not significant).\n"
-      "This is what `make run` runs.");
+      "With --table1, then the paper's Table 1 on the first profile (as `imbbop games`): five\n"
+      "versions of cmu99 (breakaway s1..s5) against cmu98 plus the self-play rows, --games\n"
+      "games per row (the paper's 9) and --games-scale times that (default 15: 135 games per\n"
+      "row, chosen to keep `make run` under 3 minutes on 2 cores), into DIR/games.json,\n"
+      "DIR/games.csv, DIR/table1.png and a Table 1 section of DIR/report.md.\n"
+      "This is what `make run` runs (with --table1).");
   auto out_dir = std::make_shared<std::string>("out");
   auto seed = std::make_shared<std::uint64_t>(1);
   auto cycles = std::make_shared<std::int64_t>(10000);
@@ -112,8 +119,28 @@ void AddReproduce(CLI::App& app) {
                   "cycles per pairing of the margin x steal sweep (42 strikers x 3 goalies)")
       ->transform(Integer<std::int64_t>())
       ->capture_default_str();
+  auto games = std::make_shared<int>(9);
+  auto games_scale = std::make_shared<int>(15);
+  auto with_games = std::make_shared<bool>(false);
+  cmd->add_option("--games", *games, "Table 1: games per row at the paper's budget (the paper: 9)")
+      ->transform(Integer<int>())
+      ->capture_default_str();
+  cmd->add_option("--games-scale", *games_scale,
+                  "Table 1: the scaled run plays this many times --games per row (>= 1)")
+      ->transform(Integer<int>())
+      ->capture_default_str();
+  cmd->add_flag("--table1", *with_games,
+                "also play the paper's Table 1 (the games against cmu98; --games, --games-scale)");
   cmd->callback([=] {
     if (*cycles <= 0) throw InputError("--cycles must be > 0");
+    if (*games < 1) throw InputError("--games must be >= 1");
+    if (*games_scale < 1) throw InputError("--games-scale must be >= 1");
+    // 7 rows (5 versions, 2 self-play) of games x games-scale games, within imbbop games' limit
+    if (static_cast<std::int64_t>(*games) * *games_scale > 1000000 / 7) {
+      throw InputError(
+          fmt::format("--games {} x --games-scale {} is more than the limit of {} games per row",
+                      *games, *games_scale, 1000000 / 7));
+    }
     if (*scale < 1) throw InputError("--scale must be >= 1");
     if (const std::string e = CheckThreads(*threads); !e.empty()) throw InputError(e);
     if (*sweep_cycles <= 0) throw InputError("--sweep-cycles must be > 0");
@@ -174,10 +201,12 @@ void AddReproduce(CLI::App& app) {
     const bool tty = ::isatty(2) != 0;
     const std::string command = fmt::format(
         "imbbop reproduce --out {} --seed {} --cycles {} "
-        "--scale {} --profile {}{}{}",
+        "--scale {} --profile {}{}{}{}",
         *out_dir, *seed, *cycles, *scale, fmt::format("{}", fmt::join(*profiles, " ")),
         SimOptionsWords(*sim),
-        *sweep ? fmt::format(" --sweep-cycles {}", *sweep_cycles) : std::string(" --no-sweep"));
+        *sweep ? fmt::format(" --sweep-cycles {}", *sweep_cycles) : std::string(" --no-sweep"),
+        *with_games ? fmt::format(" --table1 --games {} --games-scale {}", *games, *games_scale)
+                    : std::string());
     PrintWarnings(warnings);
     fmt::print("imbbop reproduce: seed {}, {} cycles per pairing, profiles {}, {} threads\n", *seed,
                *scale > 1 ? fmt::format("{} and {}", *cycles, *cycles * *scale)
@@ -246,6 +275,24 @@ void AddReproduce(CLI::App& app) {
       ms = std::move(s);
     }
 
+    // Table 1 on the first profile: the paper's games against cmu98 (imbbop games)
+    std::optional<experiment::GamesConfig> games_cfg;
+    std::optional<experiment::GamesResult> games_result;
+    if (*with_games) {
+      experiment::GamesConfig g;
+      g.params = params[0];
+      g.profile = applied[0];
+      g.games = *games;
+      g.scale = *games_scale;
+      g.seed = *seed;
+      g.threads = *threads;
+      fmt::print("\nTable 1 on {}: {} and {} games per row\n", applied[0], *games,
+                 static_cast<std::int64_t>(*games) * *games_scale);
+      std::fflush(stdout);
+      games_result = RunGamesPrinted(g, "reproduce: Table 1", tty);
+      games_cfg = std::move(g);
+    }
+
     // the findings and the report: the first profile's largest study is the primary one
     const fs::path dir(*out_dir);
     experiment::ReportInput in;
@@ -288,6 +335,7 @@ void AddReproduce(CLI::App& app) {
       return files.Write(dir.string(), "reproduce.json", j.dump(1) + "\n");
     };
     std::string json_stage, figure_stage, report_stage;
+    std::optional<GamesStage> games_stage;
     try {
       json_stage = write_json();
       for (const Study& s : studies) {
@@ -296,6 +344,10 @@ void AddReproduce(CLI::App& app) {
       for (const std::optional<Study>* s : {&sw, &ms}) {
         if (!*s) continue;
         files.Write(dir.string(), (*s)->name + ".csv", experiment::StudyCsv((*s)->result));
+      }
+      if (games_result) {
+        games_stage =
+            StageGames(files, dir.string(), *games_cfg, *games_result, {IMBBOP_VERSION, command});
       }
       // registered even if not drawn: a previous run's figure is then removed, not kept
       figure_stage = files.Add(dir.string(), "figure2.png");
@@ -313,6 +365,13 @@ void AddReproduce(CLI::App& app) {
       fs::remove(figure_stage, rm);  // a half-drawn figure is not published
     }
     in.figure_error = py_error;
+    std::string table1_error;
+    bool table1 = true;
+    if (games_stage) {
+      table1 = DrawTable1(*games_stage, &table1_error);
+      in.games_markdown = experiment::GamesMarkdown(*games_cfg, *games_result,
+                                                    table1 ? "table1.png" : "", table1_error);
+    }
     rep = experiment::BuildReport(in);
     try {
       experiment::WriteNewFile(report_stage, rep.markdown);
@@ -323,9 +382,22 @@ void AddReproduce(CLI::App& app) {
     fmt::print("\nfindings ({} {} cycles per pairing):\n", studies[in.primary].profile,
                studies[in.primary].config.cycles_per_pairing);
     for (const std::string& line : rep.summary) fmt::print("  {}\n", line);
-    fmt::print("\nwrote {}/reproduce.json, {}/report.md{}\n", *out_dir, *out_dir,
-               in.figure ? fmt::format(", {}/figure2.png", *out_dir) : "");
+    if (games_result) {
+      fmt::print("\nTable 1 claims ({} games per row):\n", games_result->per_row);
+      for (const experiment::GamesClaim& c :
+           experiment::EvaluateGamesClaims(*games_result, games_result->per_row)) {
+        fmt::print("  {} {}\n", c.id, experiment::VerdictName(c.verdict));
+      }
+    }
+    fmt::print("\nwrote {}/reproduce.json, {}/report.md{}{}\n", *out_dir, *out_dir,
+               in.figure ? fmt::format(", {}/figure2.png", *out_dir) : "",
+               games_result ? fmt::format(", {0}/games.json, {0}/games.csv{1}", *out_dir,
+                                          table1 ? fmt::format(", {}/table1.png", *out_dir) : "")
+                            : std::string());
     if (!in.figure) throw CheckFailed(fmt::format("the figure could not be drawn: {}", py_error));
+    if (!table1) {
+      throw CheckFailed(fmt::format("the Table 1 figure could not be drawn: {}", table1_error));
+    }
   });
 }
 

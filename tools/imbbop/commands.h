@@ -32,5 +32,7 @@ void AddShot(CLI::App& app);
 void AddBreakaway(CLI::App& app);
 void AddReproduce(CLI::App& app);
 void AddView(CLI::App& app);
+void AddMatch(CLI::App& app);
+void AddGames(CLI::App& app);
 
 }  // namespace imbbop::cli

@@ -41,6 +41,8 @@ int main(int argc, char** argv) {
   AddBreakaway(app);
   AddReproduce(app);
   AddView(app);
+  AddMatch(app);
+  AddGames(app);
 
   try {
     app.parse(argc, argv);

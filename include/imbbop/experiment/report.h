@@ -30,6 +30,9 @@ struct ReportInput {
   bool figure = false;                            // figure2.png was drawn
   std::string figure_error;                       // why it was not ("" if it was)
   FindingOptions findings;  // alpha and the non-inferiority margin (proportion)
+  // the Table 1 section (experiment/games.h GamesMarkdown), placed before "What differs from
+  // the paper"; "" leaves it out
+  std::string games_markdown;
 };
 
 // The report and what it was built from.
