@@ -403,7 +403,8 @@ void MatchRecorder::OnCycle(const World& w, std::span<const GameEvent> events) {
         const Player& p = w.players[static_cast<std::size_t>(taker)];
         br.record.lost_to = p.unum;
         br.record.to_goalie = p.goalie;
-        EndBreakaway(static_cast<int>(b), BreakawayEnd::kLost, w.time);
+        EndBreakaway(static_cast<int>(b), p.goalie ? BreakawayEnd::kSaved : BreakawayEnd::kLost,
+                     w.time);
       } else if (other) {
         EndBreakaway(static_cast<int>(b), BreakawayEnd::kOther, w.time);
       } else if (breakaway_holder[b] >= 0) {

@@ -330,20 +330,26 @@ TEST(MatchRecorderTest, BreakawaysEndAsTheyHappen) {
   s.Step({30.0, 0.0}, {0.5, 0.0});
   s.Kick(Side::kRight, 2);
   s.Step({30.0, 0.0}, {-0.5, 0.0});
-  // 3: right 3 on breakaway, the game ends (no event: the result counts it as ongoing)
+  // 3: left 3 on breakaway, the right goalie kicks the ball away: saved by a touch
+  holding(Side::kLeft, 3);
+  s.Kick(Side::kLeft, 3);
+  s.Step({40.0, 0.0}, {1.5, 0.0});
+  s.Kick(Side::kRight, 1);
+  s.Step({41.0, 0.0}, {-1.5, 0.0});
+  // 4: right 3 on breakaway, the game ends (no event: the result counts it as ongoing)
   holding(Side::kRight, 3);
   s.Kick(Side::kRight, 3);
   s.Step({-30.0, 0.0}, {-0.5, 0.0});
 
   const MatchResult r = s.recorder->Result();
-  EXPECT_EQ(r.teams[0].breakaways, 2);
-  EXPECT_EQ(r.teams[0].breakaway_ends[static_cast<std::size_t>(BreakawayEnd::kSaved)], 1);
+  EXPECT_EQ(r.teams[0].breakaways, 3);
+  EXPECT_EQ(r.teams[0].breakaway_ends[static_cast<std::size_t>(BreakawayEnd::kSaved)], 2);
   EXPECT_EQ(r.teams[0].breakaway_ends[static_cast<std::size_t>(BreakawayEnd::kLost)], 1);
   EXPECT_EQ(r.teams[1].breakaways, 1);
   EXPECT_EQ(r.teams[1].breakaway_ends[static_cast<std::size_t>(BreakawayEnd::kOngoing)], 1);
-  EXPECT_EQ(r.teams[0].touches[0] + r.teams[1].touches[0], 1);  // the catch
+  EXPECT_EQ(r.teams[0].touches[0] + r.teams[1].touches[0], 2);  // the catch, the goalie's kick
   // the list: when each started and ended, who held the ball first
-  ASSERT_EQ(r.breakaways.size(), 3u);
+  ASSERT_EQ(r.breakaways.size(), 4u);
   EXPECT_EQ(r.breakaways[0].start, 101);
   EXPECT_EQ(r.breakaways[0].end, 103);
   EXPECT_EQ(r.breakaways[0].holder, 3);
@@ -354,9 +360,13 @@ TEST(MatchRecorderTest, BreakawaysEndAsTheyHappen) {
   EXPECT_EQ(r.breakaways[1].ending, BreakawayEnd::kLost);
   EXPECT_EQ(r.breakaways[1].lost_to, 2);
   EXPECT_FALSE(r.breakaways[1].to_goalie);
-  EXPECT_EQ(r.breakaways[2].side, Side::kRight);
-  EXPECT_EQ(r.breakaways[2].start, 106);
-  EXPECT_EQ(r.breakaways[2].ending, BreakawayEnd::kOngoing);
+  EXPECT_EQ(r.breakaways[2].holder, 3);
+  EXPECT_EQ(r.breakaways[2].ending, BreakawayEnd::kSaved);
+  EXPECT_EQ(r.breakaways[2].lost_to, 1);
+  EXPECT_TRUE(r.breakaways[2].to_goalie);
+  EXPECT_EQ(r.breakaways[3].side, Side::kRight);
+  EXPECT_EQ(r.breakaways[3].start, 108);
+  EXPECT_EQ(r.breakaways[3].ending, BreakawayEnd::kOngoing);
 }
 
 TEST(MatchRecorderTest, OwnGoalsAndGoalsFromABreakaway) {

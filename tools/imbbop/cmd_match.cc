@@ -129,7 +129,7 @@ void PrintRecords(const experiment::MatchResult& r, const std::string (&names)[2
   fmt::print("\nbreakaways ({}): cycles, team, first holder, shot, ending\n", r.breakaways.size());
   for (const experiment::MatchBreakaway& b : r.breakaways) {
     const std::string to =
-        b.ending == experiment::BreakawayEnd::kLost
+        b.lost_to != 0
             ? fmt::format(" (to #{}{})", b.lost_to, b.to_goalie ? ", the goalie" : "")
             : std::string();
     fmt::print("  {:>5}-{:<5}  {:<12} #{:<2}  {:<3}  {}{}\n", b.start, b.end, name(b.side),
@@ -324,12 +324,12 @@ void AddMatch(CLI::App& app) {
       "paper's decisions with the ideal models), cmu98 (no ideal model), with parameters as in\n"
       "'cmu99(breakaway=s2)' or 'cmu99(breakaway=imbbop(margin=1,steal=6))'. Prints the seed\n"
       "and parameters, the score, the goals with scorer and cycle, shots (on target), passes\n"
-      "(completed), breakaways and how they ended (goal, saved: the goalie caught it, missed:\n"
-      "out of play, lost: an opponent touched it, ongoing at the end, other), possession (the\n"
-      "play_on cycles each team touched the ball last), ball in play (play_on cycles of the\n"
-      "cycles the clock ran), and per team the players who touched the ball, the set plays\n"
-      "and those the referee ended with a drop ball, and own goals. The same options and seed\n"
-      "give the same match, bit for bit. Example:\n"
+      "(completed), breakaways and how they ended (goal, saved: the goalie caught or touched\n"
+      "it, missed: out of play, lost: another opponent touched it, ongoing at the end, other),\n"
+      "possession (the play_on cycles each team touched the ball last), ball in play (play_on\n"
+      "cycles of the cycles the clock ran), and per team the players who touched the ball,\n"
+      "the set plays and those the referee ended with a drop ball, and own goals. The same\n"
+      "options and seed give the same match, bit for bit. Example:\n"
       "  imbbop match 'cmu99(breakaway=s2)' cmu98 --seed 3 --shots --rcg game.rcg --annotate\n"
       "  imbbop view game.rcg");
   sub->add_option("LEFT", a->left, "The left team's spec (kicks off the first half)")

@@ -29,11 +29,12 @@ namespace imbbop::experiment {
 // one cycle in this order: goal, set plays and stoppages, then touches).
 enum class BreakawayEnd : std::uint8_t {
   kGoal,     // the side scored
-  kSaved,    // the opponent goalie caught the ball (a goalie_catch free kick)
+  kSaved,    // the opponent goalie stopped it: caught the ball (a goalie_catch free kick), or
+             // was the first opponent to touch it (a kick, a punch, a collision)
   kMissed,   // the ball went out of play (kick-in, corner, goal kick), or the other side got a
              // set play after the breakaway's shot
-  kLost,     // an opponent touched the ball (a kick, a tackle that took it, a collision, a
-             // goalie's punch)
+  kLost,     // an opponent other than the goalie touched the ball (a kick, a tackle that took
+             // it, a collision)
   kOngoing,  // the game ended first (time over, or the runner's cycle cap)
   kOther,    // anything else: a team-mate not on breakaway touched it (after a pass), a foul,
              // an offside, a drop ball, half time, the other side's goal
@@ -88,9 +89,9 @@ struct MatchBreakaway {
   int holder = 0;     // unum of the ball holder who reported it first
   bool shot = false;  // a shot was released in it
   BreakawayEnd ending = BreakawayEnd::kOngoing;
-  int lost_to = 0;         // kLost: unum of the opponent who touched the ball (the referee's
-                           // toucher first), else 0
-  bool to_goalie = false;  // kLost: that opponent is its goalie (a kick or a punch, no catch)
+  int lost_to = 0;         // kLost, or kSaved by a touch: unum of the opponent who touched the
+                           // ball (the referee's toucher first), else 0
+  bool to_goalie = false;  // that opponent is its goalie (kSaved by a kick, punch or collision)
 };
 
 // Per team.
