@@ -82,6 +82,46 @@ constexpr int kBudgetSlack = 150;
 constexpr double kTackleProbability = 0.8;
 // ours: the distance kept from the ball at the opponents' set plays (9.15 m + a margin)
 constexpr double kSetPlayClear = 10.0;
+// ours: the shoot-out taker's spot behind the ball (m; the referee wants it within 2 m), the
+// radii (m) its teammates (left side) and the other side's players wait on inside the centre
+// circle (9.15 m less the player size), the distance (m) cmu98's taker shoots from (the
+// penalty mark's 11 m), the distance cmu99's shoots from at the latest, and the cycles of
+// penalty_taken left at which the taker shoots whatever the distance
+constexpr double kPenaltyBehind = 0.7;
+constexpr double kPenaltyCircleLeft = 3.5, kPenaltyCircleRight = 6.5;
+constexpr double kPenaltyShotDistance = 11.0;
+constexpr double kPenaltyLastDistance = 6.0;
+constexpr int kPenaltyLastCycles = 30;
+// ours: the shoot-out taker's dribble speed (m/cycle; the breakaway striker's) and the cycles
+// within which a goalie able to steal the ball makes cmu99's taker shoot (the breakaway
+// study's imbbop(steal=6))
+constexpr double kPenaltyDribbleSpeed = 1.2;
+constexpr double kPenaltySteal = 6.0;
+
+// the side whose penalty of the shoot-out mode is (setup, ready or taken), else kNeutral
+Side PenaltySide(PlayMode m) {
+  switch (m) {
+    case PlayMode::kPenaltySetupLeft:
+    case PlayMode::kPenaltyReadyLeft:
+    case PlayMode::kPenaltyTakenLeft:
+      return Side::kLeft;
+    case PlayMode::kPenaltySetupRight:
+    case PlayMode::kPenaltyReadyRight:
+    case PlayMode::kPenaltyTakenRight:
+      return Side::kRight;
+    default:
+      return Side::kNeutral;
+  }
+}
+bool IsPenaltySetup(PlayMode m) {
+  return m == PlayMode::kPenaltySetupLeft || m == PlayMode::kPenaltySetupRight;
+}
+bool IsPenaltyReady(PlayMode m) {
+  return m == PlayMode::kPenaltyReadyLeft || m == PlayMode::kPenaltyReadyRight;
+}
+bool IsPenaltyTaken(PlayMode m) {
+  return m == PlayMode::kPenaltyTakenLeft || m == PlayMode::kPenaltyTakenRight;
+}
 
 model::ShotOptions ShotOptionsFor(const model::KickPlan& ideal, Side attacking) {
   model::ShotOptions o;
@@ -132,6 +172,8 @@ class FieldPlayer : public Agent, public TeamMember {
     no_touch_ = false;
     budget_half_ = -1;
     spent_ = 0.0;
+    pen_taker_ = 0;
+    pen_taken_ = 0;
     if (striker_agent_ != nullptr) striker_agent_->Reset();
   }
 
@@ -347,10 +389,13 @@ class FieldPlayer : public Agent, public TeamMember {
     double margin = model::kNever;
     model::ShotInput input;
   };
-  // the shot the player would make now, rated as it would make it (striker.cc's ShotContext)
+  // the shot the player would make now at the goal shots attacks in at most max_kicks kicks,
+  // rated as it would make it (striker.cc's ShotContext)
   Shot RateShot(const Belief& b, bool rate) const {
+    return RateShotAt(b, Shots(b), rate, striker_options_.max_shot_kicks);
+  }
+  Shot RateShotAt(const Belief& b, const model::ShotModel& shots, bool rate, int max_kicks) const {
     Shot s;
-    const model::ShotModel& shots = Shots(b);
     const PlayerBelief* g = b.OpponentGoalie();
     const Vec2 ball = b.ball().pos;
     const int chosen = g != nullptr ? shots.ChooseTarget(ball, g->pos) : (ball.y > 0.0 ? 0 : 1);
@@ -365,7 +410,7 @@ class FieldPlayer : public Agent, public TeamMember {
       const double y = std::copysign(half - inset, s.target.y);
       if (std::fabs(y) < std::fabs(s.target.y)) s.target.y = y;
     }
-    s.plan = planner_->Plan(KickStateOf(b), s.target, striker_options_.max_shot_kicks);
+    s.plan = planner_->Plan(KickStateOf(b), s.target, max_kicks);
     s.valid = s.plan.valid;
     if (!s.valid || !rate || g == nullptr) return s;
     s.input.ball = s.plan.release;
@@ -377,8 +422,31 @@ class FieldPlayer : public Agent, public TeamMember {
     return s;
   }
 
+  // Whether kick (a body command) releases the ball: the ball, as the belief predicts it after
+  // the kick (rcssserver's kick and move, no noise), is out of the kicker's kickable area the
+  // next cycle. A plan's final kick whose ball stays at the kicker's feet (a re-planned rest of
+  // a shot after the ball was disturbed: the one kick left cannot send it off) releases nothing:
+  // the kick after it that does is the shot's release.
+  bool Releases(const Belief& b, const BodyCommand& kick) const {
+    if (kick.kind != BodyCommand::Kind::kKick) return false;
+    const Params& p = params();
+    const PlayerBelief& me = b.me();
+    const BallBelief& ball = b.ball();
+    const Vec2 rel = ball.pos - me.pos;
+    const double power = std::clamp(kick.a, p.minpower, p.maxpower);
+    const double dir = std::clamp(kick.b, p.minmoment, p.maxmoment);
+    const double eff =
+        rcss::KickAccel(p, power, rcss::KickDirDiff(rel, me.body), rcss::KickDistBall(p, rel.r()));
+    Vec2 accel = Vec2::FromPolarDeg(eff, me.body + dir);
+    if (accel.r() > p.ball_accel_max) accel = accel.with_length(p.ball_accel_max);
+    Vec2 vel = ball.vel + accel;
+    if (vel.r() > p.ball_speed_max) vel = vel.with_length(p.ball_speed_max);
+    const double area = p.kickable_area();
+    return (ball.pos + vel).dist2(me.pos + me.vel) > area * area;
+  }
+
   // starts the hard shot s (its first kick now; the rest over the next cycles)
-  void StartShot(const Shot& s, PlayerCommands& out) {
+  void StartShot(const Belief& b, const Shot& s, PlayerCommands& out) {
     out.body = BodyCommand::Kick(s.plan.first_power, s.plan.first_dir);
     committed_ = s.plan;
     shot_target_ = s.target;
@@ -386,9 +454,11 @@ class FieldPlayer : public Agent, public TeamMember {
     shooting_ = s.plan.kicks > 1;
     dec_.action = TeamAction::kShoot;
     dec_.kicked = true;
-    dec_.release = s.plan.kicks == 1;
+    dec_.release = s.plan.kicks == 1 && Releases(b, out.body);
     dec_.target = s.target;
     dec_.speed = s.plan.speed;
+    if (s.margin != model::kNever) dec_.shot_margin = s.margin;
+    shot_margin_ = s.margin;
   }
 
   bool ContinueShot(const Belief& b, PlayerCommands& out) {
@@ -408,8 +478,10 @@ class FieldPlayer : public Agent, public TeamMember {
     dec_.kicked = true;
     dec_.target = shot_target_;
     dec_.speed = plan.speed;
+    dec_.shot_margin = shot_margin_;  // the shot's kicks carry the margin it was decided on
     if (plan.kicks == 1) {
-      dec_.release = true;
+      // the plan's final kick; the shot is over whether or not the ball leaves with it
+      dec_.release = Releases(b, out.body);
       shooting_ = false;
     }
     return true;
@@ -646,7 +718,12 @@ class FieldPlayer : public Agent, public TeamMember {
   void WithBall99(const Belief& b, PlayerCommands& out);
   void WithBall98(const Belief& b, PlayerCommands& out);
   void SetPlay(const Belief& b, Side taker_side, PlayerCommands& out);
+  bool FreeKickShot(const Belief& b, PlayerCommands& out);
   void Position(const Belief& b, PlayerCommands& out);
+  int PenaltyCandidate(const Belief& b) const;
+  void PenaltyModeChange(const Belief& b, PlayMode from, PlayMode to);
+  void Penalty(const Belief& b, PlayerCommands& out);
+  void TakePenalty(const Belief& b, PlayerCommands& out);
 
   TeamConfig config_;
   int unum_;
@@ -664,10 +741,14 @@ class FieldPlayer : public Agent, public TeamMember {
   model::ShotPlan committed_;
   int kicks_done_ = 0;
   Vec2 shot_target_;
+  double shot_margin_ = model::kNever;  // the shot's rated margin when it was decided
   // the breakaway being played (its striker delegated to)
   bool in_breakaway_ = false;
-  int breakaway_kicks_ = 0;          // the striker's shot kicks sent, as of the last cycle
-  int breakaway_time_ = -1;          // the last cycle it delegated
+  int breakaway_kicks_ = 0;                  // the striker's shot kicks sent, as of the last cycle
+  int breakaway_time_ = -1;                  // the last cycle it delegated
+  int breakaway_shot_time_ = -1;             // the decision time of the striker's shot record then
+  double breakaway_margin_ = model::kNever;  // the striker's shot_margin when it decided to shoot
+  Vec2 breakaway_aim_;                       // and its aim
   bool breakaway_shooting_ = false;  // that cycle's kick began or continued an unreleased shot
   // play modes
   int last_move_time_ = -100;
@@ -678,6 +759,10 @@ class FieldPlayer : public Agent, public TeamMember {
   bool no_touch_ = false;
   bool no_touch_fresh_ = false;  // no_touch_ began with the last cycle's kick
   BallBelief prev_ball_;
+  // the penalty shoot-out: our taker of the current penalty (0: none) and the field players
+  // who have taken one (bit unum; cleared once all ten have), as the referee counts them
+  int pen_taker_ = 0;
+  unsigned pen_taken_ = 0;
   // the stamina budget of the half
   int budget_half_ = -1;
   double spent_ = 0.0;  // dash power sent this half
@@ -711,6 +796,7 @@ bool FieldPlayer::Breakaway(const Belief& b, PlayerCommands& out) {
     striker_agent_->Reset();
     in_breakaway_ = true;
     breakaway_kicks_ = 0;
+    breakaway_shot_time_ = -1;
   }
   breakaway_time_ = b.time();
   out = striker_agent_->Act(b);
@@ -718,21 +804,36 @@ bool FieldPlayer::Breakaway(const Belief& b, PlayerCommands& out) {
   dec_.breakaway = mine;
   dec_.kicked = out.body.kind == BodyCommand::Kind::kKick;
   const std::optional<ShotRecord> after = striker_ != nullptr ? striker_->shot() : std::nullopt;
+  // a kick of the striker's shot: its record has a kick more than last cycle, or is a new
+  // shot's (decided this cycle: a shot after one that did not get away starts at one kick)
+  const bool new_shot = after.has_value() && after->time != breakaway_shot_time_;
   const int kicks = after.has_value() ? after->kicks : 0;
-  dec_.breakaway_shot = dec_.kicked && kicks > breakaway_kicks_;
-  dec_.release = dec_.breakaway_shot && after->release_time == b.time();
-  if (dec_.breakaway_shot) dec_.speed = after->model_speed;
+  const int release_time = after.has_value() ? after->release_time : -1;
+  dec_.breakaway_shot = dec_.kicked && (new_shot ? kicks > 0 : kicks > breakaway_kicks_);
+  // the release: the striker's final kick (release_time), if the ball gets away with it
+  dec_.release = dec_.breakaway_shot && release_time == b.time() && Releases(b, out.body);
+  if (dec_.breakaway_shot && after.has_value()) dec_.speed = after->model_speed;
   breakaway_kicks_ = kicks;
+  breakaway_shot_time_ = after.has_value() ? after->time : -1;
   // the target: the shot's aim (cmu99's record) or the goal centre (the striker's dribble
-  // point across the goal's front is its own)
+  // point across the goal's front is its own); the shot's kicks carry the margin and the aim
+  // of the cycle it decided to shoot (the striker records nothing in the middle of a shot)
   dec_.target = rcss::AttackedGoal(b.side());
   if (config_.kind == TeamKind::kCmu99 && striker_ != nullptr) {
     if (const DecisionRecord* r = striker_->last_decision(); r != nullptr) {
       dec_.shot_margin = r->shot_margin;
-      if (r->shoot) dec_.target = r->aim;
+      if (r->shoot) {
+        dec_.target = r->aim;
+        breakaway_margin_ = r->shot_margin;
+        breakaway_aim_ = r->aim;
+      }
+    } else if (dec_.breakaway_shot) {
+      dec_.shot_margin = breakaway_margin_;
+      dec_.target = breakaway_aim_;
     }
   }
-  breakaway_shooting_ = dec_.breakaway_shot && !dec_.release;
+  // the striker is between its shot's first and final kick
+  breakaway_shooting_ = dec_.breakaway_shot && release_time != b.time();
   if (dec_.release) in_breakaway_ = false;  // the shot is away: a new breakaway starts afresh
   return true;
 }
@@ -778,7 +879,7 @@ void FieldPlayer::WithBall99(const Belief& b, PlayerCommands& out) {
       }
       // shoot on shot-margin
       if (shot.margin < config_.shoot_margin) {
-        StartShot(shot, out);
+        StartShot(b, shot, out);
         return;
       }
     }
@@ -814,7 +915,7 @@ void FieldPlayer::WithBall99(const Belief& b, PlayerCommands& out) {
   if (c.receiver != 0 && dec_.pass_margin == model::kNever) dec_.pass_margin = c.margin;
   // e) the shot it rated, else clear, else hold
   if (near && shot.valid) {
-    StartShot(shot, out);
+    StartShot(b, shot, out);
     return;
   }
   if (!Clear(b, out)) Hold(b, out);
@@ -851,7 +952,7 @@ void FieldPlayer::WithBall98(const Belief& b, PlayerCommands& out) {
     }
     const Shot s = RateShot(b, false);
     if (s.valid) {
-      StartShot(s, out);
+      StartShot(b, s, out);
       return;
     }
     Dribbling(b, out);
@@ -949,7 +1050,14 @@ void FieldPlayer::SetPlay(const Belief& b, Side taker_side, PlayerCommands& out)
     out.body = FaceBall(b);
     return;
   }
-  // one kick: a safe pass, else a long ball forward (a free kick near the goal may be shot)
+  if (free_kick && FreeKickShot(b, out)) {
+    set_play_kicked_ = true;
+    no_touch_ = params().free_kick_faults != 0.0;
+    no_touch_fresh_ = true;
+    prev_ball_ = b.ball();
+    return;
+  }
+  // one kick: a safe pass, else a long ball forward
   PassChoice c = BestPass(b, config_.kind == TeamKind::kCmu98, true);
   if (!c.found && kick_off) {
     // the kick-off: back or sideways to a teammate
@@ -985,12 +1093,149 @@ void FieldPlayer::SetPlay(const Belief& b, Side taker_side, PlayerCommands& out)
   prev_ball_ = b.ball();
 }
 
+// A direct free kick near the opponent goal (ball within shot_range): the one-kick shot (a
+// set play's taker kicks once: never a multi-kick shot, rcssserver's free_kick_faults) when
+// cmu99's shot-margin, rated on exactly that kick, is below shoot_margin, or within cmu98's
+// shot_distance. False (no kick) otherwise.
+bool FieldPlayer::FreeKickShot(const Belief& b, PlayerCommands& out) {
+  const double goal_dist = b.ball().pos.dist(rcss::AttackedGoal(b.side()));
+  if (goal_dist > config_.shot_range) return false;
+  const bool cmu99 = config_.kind == TeamKind::kCmu99;
+  const Shot s = RateShotAt(b, Shots(b), cmu99, 1);
+  if (cmu99) dec_.shot_margin = s.margin;
+  if (!s.valid || s.plan.kicks != 1) return false;
+  if (cmu99 ? !(s.margin < config_.shoot_margin) : goal_dist > config_.shot_distance) return false;
+  StartShot(b, s, out);
+  shooting_ = false;
+  return true;
+}
+
+// our field player nearest the ball who has not taken a penalty (ties to the lower unum), 0
+// for none: the referee's candidate taker (PenaltyRef::getCandidateTaker)
+int FieldPlayer::PenaltyCandidate(const Belief& b) const {
+  int best = 0;
+  double best_d = 1e18;
+  for (int u = 2; u <= 11; ++u) {
+    const PlayerBelief& p = b.player(b.side(), u);
+    if (!p.known || (pen_taken_ >> u & 1U) != 0) continue;
+    const double d = p.pos.dist2(b.ball().pos);
+    if (d < best_d) {
+      best_d = d;
+      best = u;
+    }
+  }
+  return best;
+}
+
+// Our penalty's taker, chosen alike by every teammate from the same belief: at our setup the
+// candidate (the one nearest the ball), kept while the others walk past the ball; at ready the
+// one standing at the ball (the referee may have placed its own candidate there), and when
+// the penalty is kicked (ready to taken) it has taken one.
+void FieldPlayer::PenaltyModeChange(const Belief& b, PlayMode from, PlayMode to) {
+  const Side side = PenaltySide(to);
+  if (side != b.side()) {
+    if (!IsPenaltyShootOut(to)) pen_taker_ = 0;
+    return;
+  }
+  if (IsPenaltySetup(to)) {
+    constexpr unsigned kAllField = 0xFFCU;  // bits 2..11
+    if ((pen_taken_ & kAllField) == kAllField) pen_taken_ = 0;
+    pen_taker_ = PenaltyCandidate(b);
+  } else if (IsPenaltyReady(to)) {
+    const PlayerBelief* t = pen_taker_ != 0 ? &b.player(b.side(), pen_taker_) : nullptr;
+    if (t == nullptr || !t->known || t->pos.dist(b.ball().pos) > 2.0 + 1e-6) {
+      pen_taker_ = PenaltyCandidate(b);
+    }
+  } else if (IsPenaltyTaken(to) && IsPenaltyReady(from) && pen_taker_ != 0) {
+    pen_taken_ |= 1U << pen_taker_;
+  }
+}
+
+// The shoot-out: our taker takes our penalty; everybody else waits in the centre circle (the
+// referee's rule: only the taker may leave it, nobody else may kick).
+void FieldPlayer::Penalty(const Belief& b, PlayerCommands& out) {
+  const PlayMode mode = b.play_mode();
+  if (PenaltySide(mode) == b.side() && pen_taker_ == unum_) {
+    TakePenalty(b, out);
+    return;
+  }
+  shooting_ = false;
+  const double r = b.side() == Side::kLeft ? kPenaltyCircleLeft : kPenaltyCircleRight;
+  GoToSpot(b, Vec2::FromPolarDeg(r, 36.0 * (unum_ - 2) + (b.side() == Side::kLeft ? 0.0 : 18.0)),
+           out);
+}
+
+// The taker: at the ball in setup (no kick: a kick in setup is a foul), then from ready on it
+// dribbles at the shoot-out's goal (the one on the ball's half) and shoots the shot it would
+// make there (the same rated hard shot as in play): cmu99 when its shot-margin is below
+// shoot_margin or the goalie coming out could steal the ball (or at kPenaltyLastDistance),
+// cmu98 at kPenaltyShotDistance or with the goalie near, either at the latest
+// kPenaltyLastCycles before pen_taken_wait runs out; one kick from the spot when the taker
+// may kick only once (pen_allow_mult_kicks 0).
+void FieldPlayer::TakePenalty(const Belief& b, PlayerCommands& out) {
+  const Params& p = params();
+  const PlayMode mode = b.play_mode();
+  const Vec2 ball = b.ball().pos;
+  const Vec2 goal{ball.x >= 0.0 ? kHalfLength : -kHalfLength, 0.0};
+  if (IsPenaltySetup(mode)) {
+    shooting_ = false;
+    GoToSpot(b, ball + (ball - goal).with_length(kPenaltyBehind), out);
+    dec_.set_play = true;
+    return;
+  }
+  if (IsPenaltyTaken(mode) && p.pen_allow_mult_kicks == 0.0) {
+    shooting_ = false;
+    return;  // kicked: a second kick would be a foul
+  }
+  const bool kickable = Kickable(b);
+  if (!kickable) {
+    shooting_ = false;
+    out.body = Chase(b);
+    dec_.action = TeamAction::kIntercept;
+    dec_.target = ball;
+    return;
+  }
+  if (shooting_ && ContinueShot(b, out)) return;
+  shooting_ = false;
+  const model::ShotModel& shots = goal.x > 0.0 ? *shots_left_ : *shots_right_;
+  const bool cmu99 = config_.kind == TeamKind::kCmu99;
+  const bool once = p.pen_allow_mult_kicks == 0.0;
+  const Shot s = RateShotAt(b, shots, cmu99, once ? 1 : striker_options_.max_shot_kicks);
+  if (cmu99) dec_.shot_margin = s.margin;
+  const double goal_dist = ball.dist(goal);
+  const int left = IsPenaltyTaken(mode) ? static_cast<int>(p.pen_taken_wait) - mode_cycles_
+                                        : static_cast<int>(p.pen_taken_wait);
+  // the goalie coming out: cmu99 shoots once it could steal the ball within kPenaltySteal
+  // cycles (cycles-to-steal, the paper's second breakaway condition), cmu98 once it is within
+  // dribble_clear of the taker
+  bool goalie_near = false;
+  if (const PlayerBelief* g = b.OpponentGoalie(); g != nullptr) {
+    goalie_near = cmu99 ? model::CyclesToSteal(p, ball, b.me().pos, g->estimate()).cycles_to_steal <
+                              kPenaltySteal
+                        : g->pos.dist(b.me().pos) < config_.dribble_clear;
+  }
+  const bool shoot =
+      once || left <= kPenaltyLastCycles || goalie_near ||
+      (cmu99 ? (goal_dist <= config_.shot_range && s.margin < config_.shoot_margin) ||
+                   goal_dist <= kPenaltyLastDistance
+             : goal_dist <= kPenaltyShotDistance);
+  if (shoot && s.valid) {
+    StartShot(b, s, out);
+    return;
+  }
+  out.body = Dribble(p, b, goal, kPenaltyDribbleSpeed);
+  dec_.action = TeamAction::kDribble;
+  dec_.kicked = out.body.kind == BodyCommand::Kind::kKick;
+  dec_.target = goal;
+}
+
 PlayerCommands FieldPlayer::DecideBody(const Belief& b) {
   PlayerCommands out;
   dec_ = {};
   dec_.time = b.time();
   const PlayMode mode = b.play_mode();
   if (mode != mode_) {
+    PenaltyModeChange(b, mode_, mode);
     mode_ = mode;
     mode_cycles_ = 0;
     set_play_kicked_ = false;
@@ -999,7 +1244,7 @@ PlayerCommands FieldPlayer::DecideBody(const Belief& b) {
     ++mode_cycles_;
   }
   if (mode != PlayMode::kPlayOn) {
-    shooting_ = false;
+    if (!IsPenaltyReady(mode) && !IsPenaltyTaken(mode)) shooting_ = false;  // (a taker's shot)
     in_breakaway_ = false;
   }
   // the taker's ban on a second touch ends when someone else touches the ball
@@ -1046,6 +1291,10 @@ PlayerCommands FieldPlayer::DecideBody(const Belief& b) {
     return out;
   }
   if (mode == PlayMode::kTimeOver) return out;
+  if (IsPenaltyShootOut(mode)) {
+    Penalty(b, out);
+    return out;
+  }
   const Side sp = SetPlaySide(mode);
   if (sp != Side::kNeutral) {
     SetPlay(b, sp, out);

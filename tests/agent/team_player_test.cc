@@ -1,7 +1,9 @@
 // The team's field players in scripted scenes built as Worlds: better-shot(k) passes, the
-// dribble stopped by cycles-to-steal, the shot on shot-margin executed as rated, the breakaway
-// delegated to the striker, who goes for a loose ball, the team memo against a fresh race, set
-// plays taken once by the right side, and cmu98's rules.
+// dribble stopped by cycles-to-steal, the shot on shot-margin executed as rated, one release per
+// shot (on the kick the ball leaves with), the breakaway delegated to the striker (its shot's
+// kicks carrying its margin), who goes for a loose ball, the team memo against a fresh race, set
+// plays taken once by the right side, direct free kicks shot in one kick, the penalty shoot-out
+// through the referee, and cmu98's rules.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -13,6 +15,7 @@
 #include <vector>
 
 #include "../../src/agent/team_internal.h"
+#include "imbbop/agent/breakaway_report.h"
 #include "imbbop/agent/game_loop.h"
 #include "imbbop/agent/skills.h"
 #include "imbbop/agent/team.h"
@@ -196,6 +199,74 @@ TEST(TeamPlayerTest, ShotIsFollowedThroughToItsRelease) {
   EXPECT_GT(s.w.ball.vel.r(), 2.0);
 }
 
+// Whether the ball at pos moving at vel (undisturbed) crosses the goal line at x = goal_x
+// between the posts.
+bool OnTarget(const Params& p, Vec2 pos, Vec2 vel, double goal_x) {
+  for (int k = 0; k < 200 && vel.r() > 0.05; ++k) {
+    const Vec2 next = pos + vel;
+    if (std::fabs(next.x) >= std::fabs(goal_x) && next.x * goal_x > 0.0) {
+      const double f = (goal_x - pos.x) / (next.x - pos.x);
+      return std::fabs(pos.y + f * (next.y - pos.y)) < p.goal_width * 0.5;
+    }
+    pos = next;
+    vel = vel * p.ball_decay;
+  }
+  return false;
+}
+
+TEST(TeamPlayerTest, AShotReportsOneReleaseOnTheKickTheBallLeavesWith) {
+  // the multi-kick shot, its ball disturbed after a set-up kick (as an opponent's touch or a
+  // kick's noise does) so that the rest of the plan must be re-planned: whatever the rest is,
+  // release is reported on a kick exactly when the ball leaves the kicker with it, and so once
+  // for the shot (a final kick that leaves the ball at its feet releases nothing)
+  int disturbed = 0, again = 0;
+  for (int i = 0; i < 24; ++i) {
+    Scene s({37.0, -3.0}, 90.0);
+    // the ball behind the holder at the edge of its kickable area: the shot needs set-up kicks
+    TrainerMoveBall(s.w, Vec2{37.0, -3.0} + Vec2::FromPolarDeg(0.9, -90.0));
+    s.Opp(1, {49.0, -3.0}, true);
+    s.Opp(2, {46.0, -2.0});
+    s.Opp(3, {47.0, -4.0});
+    auto a = Player(s.p, "cmu99", 9);
+    int releases = 0, shot_kicks = 0;
+    double first_margin = model::kNever;
+    const double area = s.p.kickable_area();
+    for (int k = 0; k < 12; ++k) {
+      const PlayerCommands c = a->Act(ExactBelief(s.w, Scene::kHolder));
+      const TeamDecision d = DecisionOf(*a);
+      ApplyBody(s.p, s.w, Scene::kHolder, c.body);
+      Step(s.p, s.w);
+      const bool left = s.w.ball.pos.dist(s.w.players[Scene::kHolder].pos) > area;
+      if (d.action == TeamAction::kShoot) {
+        ++shot_kicks;
+        if (k == 0) {
+          EXPECT_FALSE(d.release);  // the shot takes set-up kicks
+          ASSERT_NE(d.shot_margin, model::kNever);
+          first_margin = d.shot_margin;
+        }
+        if (shot_kicks <= 2) {
+          EXPECT_EQ(d.shot_margin, first_margin);  // carried by its kicks
+        }
+        EXPECT_EQ(d.release, left) << "disturbance " << i << " cycle " << k;
+        releases += d.release;
+        // a third shot kick (the undisturbed shot takes two): a shot decided afresh before the
+        // ball left, the one before it ended with the ball still at the kicker's feet
+        if (shot_kicks == 3) ++again;
+      }
+      if (k == 0) {
+        // after the set-up kick: the ball knocked back, away from the goal (as by an
+        // opponent's kick in the same cycle), 0.8 to 1.9 m/cycle
+        s.w.ball.vel = Vec2::FromPolarDeg(0.8 + 0.1 * (i / 2), i % 2 == 0 ? 160.0 : -160.0);
+        ++disturbed;
+      }
+      if (left) break;
+    }
+    EXPECT_LE(releases, 1) << "disturbance " << i;
+  }
+  EXPECT_EQ(disturbed, 24);
+  EXPECT_GT(again, 0);  // some disturbed shot did not get the ball away at its final kick
+}
+
 TEST(TeamPlayerTest, OnOurBreakawayDelegatesToTheStriker) {
   // only the goalie between the holder and the goal: our-breakaway
   Scene s({20.0, 0.0});
@@ -243,6 +314,45 @@ TEST(TeamPlayerTest, OnOurBreakawayDelegatesToTheStriker) {
   }
   EXPECT_TRUE(shot);
   EXPECT_TRUE(released);
+}
+
+TEST(TeamPlayerTest, BreakawayShotKicksCarryTheStrikersMargin) {
+  // breakaways played on to their shots: every kick of the shot (the striker records nothing
+  // in the middle of a shot) reports the shot-margin the striker rated when it decided to shoot,
+  // for strategies that decide with the model (s1) and without it (s4, s5); a twin striker fed
+  // the same beliefs says what the team player's striker recorded
+  for (const std::string strategy : {"s1", "s4", "s5"}) {
+    Scene r({38.0, 5.0}, 90.0);
+    // the ball behind the holder at the edge of its kickable area: the shot takes set-up kicks
+    TrainerMoveBall(r.w, Vec2{38.0, 5.0} + Vec2::FromPolarDeg(0.9, -90.0));
+    r.Opp(1, {50.5, 5.0}, true);  // on the near post's side: the far post is open (s1 shoots)
+    auto p = Player(r.p, "cmu99(breakaway=" + strategy + ")", 9);
+    auto twin = MakeStartedAgent(r.p, ParseStrategy(strategy, Role::kStriker));
+    auto* record = dynamic_cast<BreakawayStriker*>(twin.get());
+    ASSERT_NE(record, nullptr);
+    record->RecordDecisions(true);
+    double decided = model::kNever;
+    int shot_kicks = 0, releases = 0;
+    for (int k = 0; k < 80 && releases == 0; ++k) {
+      const Belief b = ExactBelief(r.w, Scene::kHolder);
+      const PlayerCommands cmd = p->Act(b);
+      twin->Act(b);
+      if (const DecisionRecord* rec = record->last_decision(); rec != nullptr && rec->shoot) {
+        decided = rec->shot_margin;
+      }
+      const TeamDecision& d = DecisionOf(*p);
+      if (d.action == TeamAction::kBreakaway && d.breakaway_shot) {
+        ++shot_kicks;
+        releases += d.release;
+        EXPECT_NE(decided, model::kNever) << strategy;
+        EXPECT_EQ(d.shot_margin, decided) << strategy << " kick " << shot_kicks;
+      }
+      ApplyBody(r.p, r.w, Scene::kHolder, cmd.body);
+      Step(r.p, r.w);
+    }
+    EXPECT_EQ(releases, 1) << strategy;
+    EXPECT_GE(shot_kicks, 2) << strategy;  // a multi-kick shot: kicks without a record of their own
+  }
 }
 
 // ten field players a side at random places, the ball loose and moving
@@ -619,6 +729,203 @@ TEST(TeamPlayerTest, WholeGamesRunWithTheBallInPlay) {
       EXPECT_GE(kicked, 8) << left << " v " << right << " side " << static_cast<int>(side);
     }
   }
+}
+
+// The first kick of a set play awarded (TrainerChangeMode) to the left side with the ball at
+// ball: ten left field players of spec near their formation places against ten right cmu98
+// field players and a right goalie standing at goalie (no agent: it does not move); played for
+// up to 40 cycles. Its decision, the kicks its kicker made before anyone else touched the ball
+// and the ball's velocity after it.
+struct FirstKick {
+  bool kicked = false;
+  TeamDecision decision;
+  int kicks_before_other = 0;
+  Vec2 vel;
+  bool fault = false;
+};
+FirstKick PlayFreeKick(PlayMode mode, Vec2 ball, const std::string& spec, Vec2 goalie) {
+  const Params p = NoNoise(Params::Rcss19());
+  Rng rng(3);
+  World w = MakeWorld(p, 3);
+  const Formation f = Formation::CMUnitedLike();
+  for (const Side side : {Side::kLeft, Side::kRight}) {
+    for (int u = 2; u <= 11; ++u) {
+      const Vec2 home = f.Position(u, GlobalToOwn(side, ball));
+      const Vec2 own{std::clamp(home.x + rng.Uniform(-4, 4), -50.0, 50.0),
+                     std::clamp(home.y + rng.Uniform(-4, 4), -33.0, 33.0)};
+      AddPlayer(p, w, side, u, false, OwnToGlobal(side, own), side == Side::kLeft ? 0.0 : 180.0);
+    }
+  }
+  AddPlayer(p, w, Side::kRight, 1, true, goalie, 180.0);
+  auto left = FieldTeam(p, spec, nullptr);
+  auto right = FieldTeam(p, "cmu98", nullptr);
+  std::vector<Seat> seats;
+  for (int u = 2; u <= 11; ++u) {
+    seats.emplace_back(SlotOf(Side::kLeft, u), left[static_cast<std::size_t>(u - 2)].get());
+    seats.emplace_back(SlotOf(Side::kRight, u), right[static_cast<std::size_t>(u - 2)].get());
+  }
+  TrainerMoveBall(w, ball);
+  TrainerChangeMode(p, w, mode);
+  FirstKick o;
+  int kicker = -1;
+  Commands cmds{};
+  std::array<int, kMaxPlayers> kicks{};
+  for (int k = 0; k < 40; ++k) {
+    PlayCycle(p, w, seats, cmds);
+    o.fault = o.fault || w.play_mode == PlayMode::kFreeKickFaultLeft;
+    for (int sl = 0; sl < kMaxPlayers; ++sl) {
+      if (!w.players[sl].enabled) continue;
+      const int n = w.players[sl].counts.kick - kicks[static_cast<std::size_t>(sl)];
+      kicks[static_cast<std::size_t>(sl)] = w.players[sl].counts.kick;
+      if (n == 0) continue;
+      if (kicker < 0) {
+        kicker = sl;
+        o.kicked = true;
+        o.vel = w.ball.vel;
+        for (const Seat& seat : seats) {
+          if (seat.slot == sl) o.decision = DecisionOf(*seat.agent);
+        }
+      }
+      if (sl == kicker && o.kicks_before_other >= 0) {
+        o.kicks_before_other += n;
+      } else if (sl != kicker && o.kicks_before_other > 0) {
+        o.kicks_before_other = -o.kicks_before_other;
+      }
+    }
+  }
+  o.kicks_before_other = std::abs(o.kicks_before_other);
+  return o;
+}
+
+TEST(TeamPlayerTest, DirectFreeKickNearTheGoalIsShotInOneKick) {
+  // 15 m out, the goalie standing off the far side of its goal: cmu99's one-kick shot's margin
+  // is below shoot_margin, so the free kick is shot, in one kick (never a multi-kick shot from
+  // a set play: free_kick_faults); with a shoot_margin below any margin it is not
+  const Vec2 ball{38.0, 4.0}, goalie{51.0, 3.5};
+  const FirstKick s = PlayFreeKick(PlayMode::kFreeKickLeft, ball, "cmu99", goalie);
+  ASSERT_TRUE(s.kicked);
+  EXPECT_EQ(s.decision.action, TeamAction::kShoot) << TeamActionName(s.decision.action);
+  EXPECT_TRUE(s.decision.set_play);
+  EXPECT_TRUE(s.decision.release);
+  EXPECT_LT(s.decision.shot_margin, 1.0);
+  EXPECT_EQ(s.kicks_before_other, 1);
+  EXPECT_FALSE(s.fault);
+  EXPECT_GT(s.vel.r(), 1.5);
+  EXPECT_TRUE(OnTarget(NoNoise(Params::Rcss19()), ball + s.vel, s.vel * 0.94, 52.5));
+  const FirstKick n =
+      PlayFreeKick(PlayMode::kFreeKickLeft, ball, "cmu99(shoot_margin=-20)", goalie);
+  ASSERT_TRUE(n.kicked);
+  EXPECT_NE(n.decision.action, TeamAction::kShoot);
+  EXPECT_EQ(n.decision.shot_margin, s.decision.shot_margin);  // the same shot, rated alike
+  // an indirect free kick at the same place is never shot
+  const FirstKick i = PlayFreeKick(PlayMode::kIndirectFreeKickLeft, ball, "cmu99", goalie);
+  ASSERT_TRUE(i.kicked);
+  EXPECT_NE(i.decision.action, TeamAction::kShoot);
+  // cmu98: shot within shot_distance (17 m), not from 25 m, and never an indirect free kick
+  const FirstKick c = PlayFreeKick(PlayMode::kFreeKickLeft, ball, "cmu98", goalie);
+  ASSERT_TRUE(c.kicked);
+  EXPECT_EQ(c.decision.action, TeamAction::kShoot);
+  EXPECT_EQ(c.kicks_before_other, 1);
+  EXPECT_TRUE(c.decision.release);
+  const FirstKick f = PlayFreeKick(PlayMode::kFreeKickLeft, {28.0, 4.0}, "cmu98", goalie);
+  ASSERT_TRUE(f.kicked);
+  EXPECT_NE(f.decision.action, TeamAction::kShoot);
+  const FirstKick ci = PlayFreeKick(PlayMode::kIndirectFreeKickLeft, ball, "cmu98", goalie);
+  ASSERT_TRUE(ci.kicked);
+  EXPECT_NE(ci.decision.action, TeamAction::kShoot);
+}
+
+// A penalty shoot-out through the game loop and the referee: two teams MakeTeam builds, a game
+// of one 1 s half a side (0 - 0 unless a goal falls in it), then PenaltyRef's shoot-out. Per
+// side: penalties set up, kicked (ready to taken), kicked first by a field player of the side,
+// shots released with the ball on target, and kicks by anybody but the taker.
+struct ShootOut {
+  bool played = false;
+  std::array<int, 2> setups{}, kicked{}, by_field_player{}, shots{}, on_target{};
+  int other_kicks = 0;
+};
+ShootOut PlayShootOut(const std::string& left, const std::string& right, std::uint64_t seed) {
+  Params p = Params::Rcss19();
+  p.half_time = 1;
+  p.nr_extra_halfs = 0;
+  p.penalty_shoot_outs = 1;
+  auto lt = MakeTeam(ParseTeam(left), p);
+  auto rt = MakeTeam(ParseTeam(right), p);
+  World w = MakeWorld(p, seed);
+  std::vector<Seat> seats;
+  for (int u = 1; u <= 11; ++u) {
+    AddPlayer(p, w, Side::kLeft, u, u == 1, OwnToGlobal(Side::kLeft, {-10.0 - 3.0 * u, 0.0}), 0.0);
+    AddPlayer(p, w, Side::kRight, u, u == 1, OwnToGlobal(Side::kRight, {-10.0 - 3.0 * u, 0.0}),
+              180.0);
+    seats.emplace_back(SlotOf(Side::kLeft, u), lt[static_cast<std::size_t>(u - 1)].get());
+    seats.emplace_back(SlotOf(Side::kRight, u), rt[static_cast<std::size_t>(u - 1)].get());
+  }
+  ShootOut o;
+  Commands cmds{};
+  int wait = 0, taker = -1;
+  for (int cycle = 0; cycle < 8000 && w.play_mode != PlayMode::kTimeOver; ++cycle) {
+    const PlayMode before = w.play_mode;
+    PlayCycle(p, w, seats, cmds);
+    const PlayMode m = w.play_mode;
+    if (w.play_mode == PlayMode::kBeforeKickOff && ++wait >= static_cast<int>(p.kick_off_wait)) {
+      TrainerStart(p, w);
+      wait = 0;
+    }
+    if (!IsPenaltyShootOut(before) && !IsPenaltyShootOut(m)) continue;
+    o.played = true;
+    const bool left_pen = m == PlayMode::kPenaltySetupLeft || m == PlayMode::kPenaltyTakenLeft;
+    const std::size_t t = left_pen || before == PlayMode::kPenaltyReadyLeft ||
+                                  before == PlayMode::kPenaltyTakenLeft ||
+                                  before == PlayMode::kPenaltySetupLeft
+                              ? 0
+                              : 1;
+    if (m != before && (m == PlayMode::kPenaltySetupLeft || m == PlayMode::kPenaltySetupRight)) {
+      ++o.setups[t];
+      taker = -1;
+    }
+    for (const Seat& s : seats) {
+      const imbbop::Player& pl = w.players[s.slot];
+      if (!pl.kicked) continue;
+      if (taker < 0 &&
+          (before == PlayMode::kPenaltyReadyLeft || before == PlayMode::kPenaltyReadyRight)) {
+        taker = s.slot;
+        ++o.kicked[t];
+        o.by_field_player[t] +=
+            !pl.goalie && SideOfSlot(s.slot) == (t == 0 ? Side::kLeft : Side::kRight);
+      } else if (s.slot != taker) {
+        ++o.other_kicks;
+      }
+      const TeamDecision& d = DecisionOf(*s.agent);
+      if (s.slot == taker && d.action == TeamAction::kShoot && d.release) {
+        ++o.shots[t];
+        const double goal_x = w.ball.pos.x > 0.0 ? 52.5 : -52.5;
+        o.on_target[t] += OnTarget(p, w.ball.pos, w.ball.vel, goal_x);
+      }
+    }
+  }
+  return o;
+}
+
+TEST(TeamPlayerTest, TakesItsSidesPenaltiesInTheShootOut) {
+  // every penalty is kicked by a field player of its side, who dribbles and shoots (most shots
+  // on target); nobody else kicks the ball (a foul)
+  int played = 0;
+  for (const auto& [left, right, seed] :
+       {std::tuple{"cmu99", "cmu98", 1}, std::tuple{"cmu98", "cmu99", 2}}) {
+    const ShootOut o = PlayShootOut(left, right, static_cast<std::uint64_t>(seed));
+    if (!o.played) continue;  // a goal in the short game: no shoot-out
+    ++played;
+    for (std::size_t t = 0; t < 2; ++t) {
+      EXPECT_GE(o.setups[t], 3) << left << " v " << right << " side " << t;
+      EXPECT_GE(o.kicked[t], o.setups[t] - 1) << t;  // (the last may be cut off by time over)
+      EXPECT_EQ(o.by_field_player[t], o.kicked[t]) << t;
+      EXPECT_GE(o.shots[t], o.kicked[t] * 2 / 3) << t;  // shot, not lost to the goalie first
+      EXPECT_GT(2 * o.on_target[t], o.shots[t]) << t;   // most often on target
+    }
+    EXPECT_GE(o.setups[0] + o.setups[1], 8);  // (over once a side cannot catch up)
+    EXPECT_EQ(o.other_kicks, 0);
+  }
+  EXPECT_GE(played, 1);
 }
 
 }  // namespace

@@ -83,8 +83,9 @@ struct TeamDecision {
   int time = -1;                          // cycles, the belief's time (-1: never decided)
   TeamAction action = TeamAction::kNone;  // what it did
   bool kicked = false;                    // its body command is a kick
-  bool release = false;                   // that kick is the one that releases the ball (the
-                                          // last kick of a pass, shot or clearance)
+  bool release = false;                   // that kick is the one the ball leaves the kicker
+                                          // with (the last kick of a pass, shot or clearance;
+                                          // predicted from the belief: a contest can keep it)
   bool set_play = false;                  // it was taking its side's set play
   bool breakaway = false;                 // our-breakaway held for it as the ball holder
   bool breakaway_shot = false;            // kBreakaway: the kick is of the strategy's shot
