@@ -5,7 +5,8 @@
 //
 // Which numbers are CMUnited's and which are ours (cmunited-teams.md):
 //  - CMUnited-99's option defaults: goalie_comes_out (true), goalie_opponent_dist_to_block 15 m
-//    (block an opponent with the ball within this distance of the goalie on their-breakaway),
+//    (block an opponent with the ball within this distance of the goalie on their-breakaway;
+//    our block is a run at the ball to take it, RunOut),
 //    goalie_always_block_dist 11 m (block an opponent with the ball this near whether or not it
 //    is a breakaway), goalie_catch_wait_time 2 cycles (wait after the catch before moving), the
 //    their-breakaway cone's min_distance 12 m; the paper's their-breakaway predicate.
@@ -14,8 +15,10 @@
 //  - Ours: the guard point (detail::Goalie::GuardPoint's distance rule, 0.15 of the ball's
 //    distance from the goal centre, 1.5 to 5 m out, but on the bisector of the angle the posts
 //    make at the ball rather than on the line to the goal centre: the same line for a central
-//    ball, the near post covered for a ball at an angle); the block point (on that bisector,
-//    half-way from the ball to the goalie's distance, inside the area); the move after the
+//    ball, the near post covered for a ball at an angle); the run-out on their-breakaway (go
+//    for the ball once it is within kRunOutDist, 24 m, of the goal centre: the paper's goalie
+//    strategy 2; CMUnited's block distances also start it); the touch detector's kick-strength
+//    and bounce tests; the move after the
 //    catch (one move, to kHoldSpot: 2.5 m inside the area line, 14 m off the centre line, on
 //    the side with fewer opponents); the waits (a kick from kSpreadWait cycles after the catch,
 //    the clear at the latest kKickBy); the pass candidates and clear directions; cmu98's
@@ -69,23 +72,20 @@ constexpr double kCmu98Reach = 15.0;   // m: cmu98 goes for a ball this near (in
 constexpr double kOpenDistance = 6.0;  // m: cmu98 passes to a teammate this open, at least
 constexpr double kMinPassDist = 8.0;   // m: no pass to a nearer teammate
 constexpr double kMaxPassDist = 45.0;  // m: nor to a farther one
-constexpr double kAreaMargin = 1.0;    // m: points the goalie heads for stay this far inside
 constexpr int kOwnKickLock = 30;       // cycles: after its own kick in play it leaves the ball
                                        //   to the others this long (unless a shot comes)
 constexpr double kMinPlayPassShare = 0.8;  // a pass in play needs this share of its speed
 constexpr double kTouchNoise = 0.03;       // m/cycle: velocity change below this + 2 ball_rand |v|
                                            //   is noise, not a touch
+// m: on their-breakaway the goalie goes for the ball once it is this near the goal centre: the
+// paper's goalie strategy 2 (runout(at=24), src/agent/goalie_runout.cc), the best of the
+// breakaway study's three goalies against every striker strategy
+constexpr double kRunOutDist = 24.0;
 
 // whether own-frame point p lies inside the own penalty area shrunk by margin (m)
 bool InOwnArea(Vec2 p, double margin = 0.0) {
   return p.x <= -kAreaLine - margin && p.x >= -kHalfLength + margin &&
          std::fabs(p.y) <= kAreaHalfWidth - margin;
-}
-
-// p (own frame) clamped into the own penalty area shrunk by margin (m)
-Vec2 ClampToOwnArea(Vec2 p, double margin) {
-  return {std::clamp(p.x, -kHalfLength + margin, -kAreaLine - margin),
-          std::clamp(p.y, -kAreaHalfWidth + margin, kAreaHalfWidth - margin)};
 }
 
 // The point of the own goal line (own frame, m) the bisector of the angle the posts make at the
@@ -117,7 +117,13 @@ Vec2 GuardPointOwn(const Params& p, Vec2 ball) {
 // Who touched the ball last, from the belief history: the ball's velocity leaving its decay
 // prediction while players were within reach of it (kick or tackle) means one of them touched
 // it. Mirrors the referee's back-passer bookkeeping (docs/rcssserver-rules.md 4.7): the last
-// kicker and the one before, cleared at every change to a mode other than play_on.
+// kicker and the one before, cleared at every change to a mode other than play_on. Only kicks
+// and tackles make a passer; a collision (the ball bounced back off a player) does not, and a
+// cycle in which both teams touched the ball clears the passers: so a velocity change that no
+// teammate's kick could give (too strong a push for its kick power rate at the ball's place)
+// was an opponent's (alone or with the teammate's: either way the catch is allowed). When a
+// teammate's kick could explain it, the teammate is taken to have kicked (never catch a
+// teammate's kick).
 class TouchTracker {
  public:
   enum class Who : std::uint8_t { kNone, kOpponent, kTeammate, kMe };
@@ -170,6 +176,17 @@ class TouchTracker {
     const Vec2 dv = b.ball().vel - predicted;
     const double threshold = kTouchNoise + 2.0 * p.ball_rand * prev_ball_vel_.r();
     if (dv.r() <= threshold) return;
+    // the push a kick would have given (the ball's velocity is (v + accel + noise) * decay)
+    // and what the noise of the ball and of a kick could add to it
+    const double push = (b.ball().vel * (1.0 / p.ball_decay) - prev_ball_vel_).r();
+    const double push_slack = kTouchNoise + 2.0 * p.ball_rand * b.ball().vel.r() / p.ball_decay +
+                              p.kick_rand * p.ball_accel_max;
+    // a bounce: the ball sent back at about a tenth of its speed (rcssserver's collision,
+    // vel * -0.1), not a kick
+    const bool bounce = predicted.r() > 0.3 &&
+                        b.ball().vel.dot(predicted) < -0.5 * b.ball().vel.r() * predicted.r() &&
+                        b.ball().vel.r() <= 0.15 * predicted.r() + 0.02 &&
+                        b.ball().vel.r() >= 0.05 * predicted.r();
     // who could have touched it: the ball within its kickable area last cycle, or within its
     // tackle rectangle (tackle_dist ahead of its body, tackle_width to either side)
     const double kick2 = p.kickable_area() * p.kickable_area();
@@ -177,16 +194,26 @@ class TouchTracker {
     const double overlap = p.player_size + p.ball_size + 0.05;
     for (int i = 0; i < count_; ++i) {
       const Vec2 rel = prev_ball_pos_ - pos_[i];
-      if (rel.r2() > kick2) {
+      const bool kickable = rel.r2() <= kick2;
+      if (!kickable) {
         const Vec2 local = rel.rotated(-Deg2Rad(body_[i]));
         if (local.x <= 0.0 || local.x > p.tackle_dist || std::fabs(local.y) > p.tackle_width) {
           continue;
         }
       }
       switch (who_[i]) {
-        case Who::kTeammate:
+        case Who::kTeammate: {
+          // a bounce off a teammate keeps the passers (the referee's ballTouched); a push
+          // stronger than its kick could give was not its kick alone (a tackle: any push)
+          if (bounce && pos_[i].dist(b.ball().pos) <= overlap + prev_ball_vel_.r()) break;
+          const double rate =
+              kickable ? rcss::KickPowerRate(p, rcss::KickDirDiff(rel, body_[i]),
+                                             std::max(0.0, rcss::KickDistBall(p, rel.r())))
+                       : 1e9;
+          if (push > std::min(rate * p.maxpower, p.ball_accel_max) + push_slack) break;
           mate = true;
           break;
+        }
         case Who::kMe:
           me = true;
           break;
@@ -319,9 +346,11 @@ class TeamGoalie : public Agent, public TeamMember {
   BodyCommand KickOut(const Belief& b, bool set_play);
   // Whether to go for the ball in play (and decision_.intercept_cycles for cmu99).
   bool GoForBall(const Belief& b);
-  // The point to run at on their-breakaway (or an opponent holding the ball very near), or
-  // nullopt.
-  std::optional<Vec2> BlockPoint(const Belief& b) const;
+  // Whether to run out and take the ball from an opponent who has it: on their-breakaway once
+  // the ball is within kRunOutDist of the goal centre or its holder within
+  // goalie_opponent_dist_to_block of the goalie; always with the holder within
+  // goalie_always_block_dist.
+  bool RunOut(const Belief& b) const;
   // The run to the ball (reach m): to the earliest point of its path it can reach before the
   // path crosses the own goal line, else to the point of the path nearest to it.
   BodyCommand InterceptBall(const Belief& b, double reach);
@@ -368,34 +397,24 @@ BodyCommand TeamGoalie::Position(const Belief& b) {
   return GoTo(p, me, guard, EasyPower(b, dist), 15.0, 0.5);
 }
 
-std::optional<Vec2> TeamGoalie::BlockPoint(const Belief& b) const {
+bool TeamGoalie::RunOut(const Belief& b) const {
   const Vec2 ball = b.ball().pos;
   const std::span<const Vec2> opp(seen_.opp_pos.data(), seen_.n_opp);
   const std::span<const Vec2> ours(seen_.ours_pos.data(), seen_.n_ours);
   // an opponent has the ball (within its kickable area + the buffer) and none of ours has it
   // on its foot (kickable)
   const int holder_i = model::ControllingPlayer(control_params_, ball, opp);
-  if (holder_i < 0 || model::ControllingPlayer(params(), ball, ours) >= 0) return std::nullopt;
+  if (holder_i < 0 || model::ControllingPlayer(params(), ball, ours) >= 0) return false;
   const double d = opp[holder_i].dist(b.me().pos);
-  if (d > kOpponentDistToBlock) return std::nullopt;
+  if (d <= kAlwaysBlockDist) return true;
   // their-breakaway: controlling-opponent / controlling-teammate and
   // teammates-in-breakaway-cone from the opponents' view (OurBreakaway with the lists swapped,
-  // attacking our goal, min_distance 12, control with the buffer); the goalie blocks on it
-  // within goalie_opponent_dist_to_block, and within goalie_always_block_dist always
-  const bool their_breakaway =
-      model::OurBreakaway(control_params_, ball, opp, ours, Opponent(frame_), kTheirConeMinDist)
-          .breakaway();
-  if (!their_breakaway && d > kAlwaysBlockDist) return std::nullopt;
-  // cut the angle: on the posts' bisector between the ball and the goal, half-way from the ball to
-  // the goalie's distance (at least 1 m in front of the ball): the goalie gets onto the line first,
-  // then closes in along it
-  const Vec2 ball_own = Own(ball);
-  const Vec2 foot = BisectorFoot(params(), ball_own);
-  const Vec2 to_foot = foot - ball_own;
-  const double along = std::clamp(0.5 * d, 1.0, std::max(1.0, to_foot.r()));
-  const Vec2 target = to_foot.r() > 1.0 ? ball_own + to_foot.with_length(along) : ball_own;
-  // kept inside the penalty area (outside it the goalie could not catch)
-  return Global(ClampToOwnArea(target, kAreaMargin));
+  // attacking our goal, min_distance 12, control with the buffer)
+  const bool near =
+      d <= kOpponentDistToBlock || Own(ball).dist(Vec2{-kHalfLength, 0.0}) <= kRunOutDist;
+  return near &&
+         model::OurBreakaway(control_params_, ball, opp, ours, Opponent(frame_), kTheirConeMinDist)
+             .breakaway();
 }
 
 BodyCommand TeamGoalie::InterceptBall(const Belief& b, double reach) {
@@ -712,17 +731,15 @@ BodyCommand TeamGoalie::InPlay(const Belief& b, bool shootout) {
   const bool own_kick = own_kick_time_ >= 0 && b.time() - own_kick_time_ <= kOwnKickLock &&
                         !touches_.OtherTouchedSinceMark() && !InOwnArea(Own(ball.pos));
   const double reach = may_catch ? p.catchable_area_l * 0.8 : area * 0.6;
-  // a shot at the goal: stop it
-  if (ShotAtGoal(b) || (!own_kick && GoForBall(b))) {
+  // a shot at the goal: stop it; a loose ball it should take (GoForBall); their-breakaway near
+  // the goal (or an opponent with the ball very near): run out and take the ball from the
+  // holder (the paper's goalie strategy 2; CMUnited's "block"). (No latch on a shot seen, as
+  // detail::Goalie has: in whole games a kick that looks like a shot is often a pass or a dribble,
+  // and following it draws the goalie out: 36 games per version conceded more with a 20-cycle
+  // latch.)
+  if (ShotAtGoal(b) || (!own_kick && (GoForBall(b) || RunOut(b)))) {
     decision_.action = TeamAction::kIntercept;
     return InterceptBall(b, reach);
-  }
-  // their-breakaway (or an opponent with the ball very near): run at it, cutting the angle
-  if (const std::optional<Vec2> block = own_kick ? std::nullopt : BlockPoint(b)) {
-    decision_.action = TeamAction::kIntercept;
-    decision_.target = *block;
-    const double d = me.pos.dist(*block);
-    return GoTo(p, me, *block, 100.0, d > 3.0 ? 20.0 : 10.0, 0.3);
   }
   return Position(b);
 }

@@ -5,10 +5,12 @@
 #include <array>
 #include <cmath>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "../../src/agent/team_internal.h"
 #include "imbbop/agent/game_loop.h"
+#include "imbbop/agent/strategy.h"
 #include "imbbop/agent/team.h"
 #include "imbbop/model/imbbop.h"
 #include "imbbop/sim/params.h"
@@ -190,6 +192,118 @@ TEST(TeamGoalieTest, CatchesATeammatesBallOnceAnOpponentHasKickedIt) {
       ASSERT_TRUE(opp_kicked) << "seed " << seed;
       EXPECT_TRUE(caught) << "seed " << seed;
     }
+  }
+}
+
+// The ball at (-42, 0) with two players within their kickable area: kicker_side's kicker 0.6 m
+// behind it facing the goalie (its kick straight ahead has the full kick power rate but for
+// the distance), the other side's player 1.05 m beside it facing away (the ball right behind
+// it at the edge of its kickable area: about half the kick power rate). *kicker_slot receives
+// the kicker's slot.
+World TwoNearTheBall(std::uint64_t seed, Side kicker_side, int* kicker_slot) {
+  World w = WithGoalie(seed);
+  const Side other = kicker_side == Side::kLeft ? Side::kRight : Side::kLeft;
+  const int unum = kicker_side == Side::kLeft ? 2 : 9;
+  AddPlayer(P(), w, kicker_side, unum, false, {-41.4, 0.0}, 180.0);
+  AddPlayer(P(), w, other, kicker_side == Side::kLeft ? 9 : 2, false, {-42.0, 1.05}, 90.0);
+  *kicker_slot = SlotOf(kicker_side, unum);
+  TrainerMoveBall(w, {-42.0, 0.0});
+  return w;
+}
+
+TEST(TeamGoalieTest, TellsAnOpponentsHardKickFromATeammatesBesideTheBall) {
+  for (const TeamKind kind : {TeamKind::kCmu99, TeamKind::kCmu98}) {
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      // the opponent's full-power kick: a push about twice what the teammate beside the ball
+      // could give it, so not the teammate's kick alone: caught (the referee: no back pass)
+      int kicker = -1;
+      World w = TwoNearTheBall(seed, Side::kRight, &kicker);
+      auto g = MakeGoalie(kind);
+      Driver run{g.get(), {}};
+      bool caught = false;
+      run.Play(w, 30, KickAtStart(kicker, 100.0), [&](int, const Events& e, const TeamDecision&) {
+        EXPECT_NE(e.mode_after, PlayMode::kBackPassLeft);
+        EXPECT_EQ(e.goal, Side::kNeutral);
+        caught = caught || e.caught;
+        return !caught;
+      });
+      EXPECT_TRUE(caught) << "seed " << seed;
+      EXPECT_EQ(w.play_mode, PlayMode::kFreeKickLeft);
+      // the teammate's gentle kick with the opponent beside the ball: either could have given
+      // that push, so it counts as the teammate's: never caught
+      World v = TwoNearTheBall(seed, Side::kLeft, &kicker);
+      auto h = MakeGoalie(kind);
+      Driver again{h.get(), {}};
+      again.Play(v, 30, KickAtStart(kicker, 45.0),
+                 [&](int, const Events& e, const TeamDecision& d) {
+                   EXPECT_FALSE(e.caught);
+                   EXPECT_NE(d.action, TeamAction::kCatch);
+                   EXPECT_NE(e.mode_after, PlayMode::kBackPassLeft);
+                   return true;
+                 });
+      EXPECT_EQ(v.player(Side::kLeft, 1).counts.catch_, 0) << "seed " << seed;
+    }
+  }
+}
+
+// The breakaway study's scene (src/experiment/breakaway.cc, StartTrial): the left striker and
+// the ball 30 m from the right goal's centre at a bearing spread evenly over +-15 deg, the
+// right goalie 1 m in front of the goal centre; trials of at most 300 cycles on the paper's
+// server (era1999). The share of trials that end in the striker's goal.
+double BreakawayGoalShare(const std::string& striker_spec, Agent& goalie, int trials) {
+  const Params p = Params::Era1999();
+  std::unique_ptr<Agent> striker = MakeStartedAgent(p, ParseStrategy(striker_spec, Role::kStriker));
+  const int s_slot = SlotOf(Side::kLeft, 9), g_slot = SlotOf(Side::kRight, 1);
+  int goals = 0;
+  for (int k = 0; k < trials; ++k) {
+    World w = MakeWorld(p, 100 + static_cast<std::uint64_t>(k));
+    AddPlayer(p, w, Side::kLeft, 9, false, {0.0, 0.0}, 0.0);
+    AddPlayer(p, w, Side::kRight, 1, true, {50.0, 0.0}, 180.0);
+    const Vec2 goal{52.5, 0.0};
+    const double bearing = 165.0 + 30.0 * k / (trials - 1);
+    const double s_body = NormalizeDeg(bearing + 180.0), g_body = 180.0;
+    const Vec2 still{};
+    TrainerChangeMode(p, w, PlayMode::kPlayOn);
+    TrainerMoveBall(w, goal + Vec2::FromPolarDeg(30.0, bearing), still);
+    TrainerMovePlayer(p, w, s_slot, goal + Vec2::FromPolarDeg(30.5, bearing), &s_body, &still);
+    TrainerMovePlayer(p, w, g_slot, {51.5, 0.0}, &g_body, &still);
+    TrainerRecover(p, w);
+    striker->Reset();
+    goalie.Reset();
+    std::array<Seat, 2> seats{Seat(s_slot, striker.get()), Seat(g_slot, &goalie)};
+    Commands commands{};
+    for (int c = 0; c < 300; ++c) {
+      const Events e = PlayCycle(p, w, seats, commands);
+      EXPECT_NE(e.mode_after, PlayMode::kCatchFaultRight);
+      if (e.goal == Side::kLeft) ++goals;
+      if (w.play_mode != PlayMode::kPlayOn) break;
+    }
+  }
+  return static_cast<double>(goals) / trials;
+}
+
+TEST(TeamGoalieTest, StopsBreakawaysAtLeastAsWellAsTheStudysBestGoalie) {
+  // In the study's own scene (StartTrial's random start, 300 trials) the team goalie concedes
+  // 2.7% against distance(d=17) (s4) and 25.7% against imbbop(margin=1,steal=6) (s1); the
+  // study's goalies wait / runout(at=24) / runout(at=35) concede 22 / 10 / 18% against s4 and
+  // 99 / 28 / 91% against s1. In this scene's 150 trials: cmu99's goalie 3.3% (s4) and 13.3%
+  // (s1), cmu98's 2.7% and 15.3%, runout(at=24) 8.7% (s4); the goalie of the previous version
+  // (half-way block point within 15 m) 34% and 32-33%. The bounds are about 3 binomial sd
+  // (1.4 and 2.9 points) above the measured shares; runout(at=24), the study's best, plays the
+  // same trials against s4 and must concede at least as often.
+  const Params p = Params::Era1999();
+  constexpr int kTrials = 150;
+  for (const TeamKind kind : {TeamKind::kCmu99, TeamKind::kCmu98}) {
+    detail::TeamConfig c;
+    c.kind = kind;
+    std::unique_ptr<Agent> g = detail::MakeTeamGoalie(c);
+    g->Start(p);
+    const double s4 = BreakawayGoalShare("s4", *g, kTrials);
+    const double s1 = BreakawayGoalShare("s1", *g, kTrials);
+    EXPECT_LE(s4, 0.07) << TeamKindName(kind);
+    EXPECT_LE(s1, 0.24) << TeamKindName(kind);
+    std::unique_ptr<Agent> g2 = MakeStartedAgent(p, ParseStrategy("g2", Role::kGoalie));
+    EXPECT_LE(s4, BreakawayGoalShare("s4", *g2, kTrials)) << TeamKindName(kind);
   }
 }
 
