@@ -98,7 +98,11 @@ bool ShotOnTarget(const Params& params, Vec2 pos, Vec2 vel, Side attacking) {
 MatchRecorder::MatchRecorder(const Params& params, const GameTeam& left, const GameTeam& right,
                              const World& start, bool keep_records, GameObserver* next,
                              bool annotate)
-    : params_(params), keep_records_(keep_records), next_(next), annotate_(annotate) {
+    : params_(params),
+      kickable2_(params.kickable_area() * params.kickable_area()),
+      keep_records_(keep_records),
+      next_(next),
+      annotate_(annotate) {
   for (const Side side : {Side::kLeft, Side::kRight}) {
     const GameTeam& team = side == Side::kLeft ? left : right;
     for (const GamePlayer& gp : team.players) {
@@ -259,6 +263,12 @@ void MatchRecorder::OnCycle(const World& w, std::span<const GameEvent> events) {
     }
     if (annotate_) Annotate(w, s, d);
     if (!d.release || !kicked[static_cast<std::size_t>(s)]) continue;
+    // a release counts when the ball left with it: in play_on, still within the kicker's
+    // kickable area after the cycle it did not (another player's kick or tackle in the same
+    // cycle kept it, or the kick was too weak); nor does a kick of the shoot-out (its goal is
+    // not the one the side attacks in play)
+    if (play_on && w.ball.pos.dist2(p.pos) <= kickable2_) continue;
+    if (IsPenaltyShootOut(prev_mode_)) continue;
     const bool is_shot = d.action == agent::TeamAction::kShoot ||
                          (d.action == agent::TeamAction::kBreakaway && d.breakaway_shot);
     if (is_shot) {

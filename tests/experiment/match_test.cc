@@ -284,6 +284,15 @@ TEST(MatchRecorderTest, ShotsOnTargetAndGoals) {
   s.agent(Side::kLeft, 2).d = shot;
   s.Kick(Side::kLeft, 2);
   s.Step({42.0, 0.0}, {0.1, 0.0});
+  // nor is a release the ball did not leave with (at the kicker's feet after the cycle: a
+  // contest kept it)
+  shot.time = s.world.time;
+  shot.release = true;
+  s.agent(Side::kLeft, 2).d = shot;
+  s.Kick(Side::kLeft, 2);
+  const Vec2 feet =
+      s.world.players[static_cast<std::size_t>(SlotOf(Side::kLeft, 2))].pos + Vec2{0.5, 0.0};
+  s.Step(feet, {0.1, 0.0});
 
   const MatchResult r = s.recorder->Result();
   ASSERT_EQ(r.shots.size(), 3u);

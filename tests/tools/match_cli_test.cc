@@ -4,8 +4,8 @@
 // written.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <filesystem>
-#include <regex>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -33,7 +33,16 @@ TEST(MatchCli, PrintsTheParametersScoreAndSummary) {
       << r.out;
   EXPECT_NE(r.out.find("half_time 30 s (300 cycles a half)"), std::string::npos) << r.out;
   // the score line: "cmu99 N - M cmu98"
-  EXPECT_TRUE(std::regex_search(r.out, std::regex("\ncmu99 [0-9]+ - [0-9]+ cmu98\n"))) << r.out;
+  // (no std::regex: GCC 12 warns inside libstdc++'s regex under the sanitizers)
+  const std::size_t at = r.out.find("\ncmu99 ");
+  ASSERT_NE(at, std::string::npos) << r.out;
+  const std::string line = r.out.substr(at + 1, r.out.find('\n', at + 1) - at - 1);
+  int left = -1, right = -1;
+  char tail[8] = {};
+  EXPECT_EQ(std::sscanf(line.c_str(), "cmu99 %d - %d %7s", &left, &right, tail), 3) << line;
+  EXPECT_GE(left, 0);
+  EXPECT_GE(right, 0);
+  EXPECT_STREQ(tail, "cmu98") << line;
   for (const char* row :
        {"shots (on target)", "passes (completed)", "breakaways", "possession (of play_on cycles)",
         "players who touched the ball", "set plays (dropped)", "own goals", "ball in play",

@@ -125,8 +125,10 @@ void AddGames(CLI::App& app) {
       "(one-sided Welch, pooled), s2 vs s1 only borderline (two-sided Welch), CMUnited-98\n"
       "never scores (Poisson bound). The paper-budget table is the scaled run's first --games\n"
       "games per row. Game g of row r is seeded from (--seed, r, g): results do not depend on\n"
-      "--threads. The version plays left in even games, right in odd ones. Shorter games:\n"
-      "--set half_time=SECONDS. With --out DIR: DIR/games.json (the source of truth: every\n"
+      "--threads. The version plays left in even games, right in odd ones. Every game is the\n"
+      "normal halves only (no extra halves, no shoot-out: a draw stays a draw, as in the\n"
+      "paper's 10-minute games). Shorter games: --set half_time=SECONDS. With --out DIR: "
+      "DIR/games.json (the source of truth: every\n"
       "game's seed and score, the rows, the claims), DIR/games.csv (one line per game),\n"
       "DIR/table1.png, and with --report DIR/report.md.");
   auto games = std::make_shared<int>(9);

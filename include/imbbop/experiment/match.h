@@ -53,8 +53,9 @@ struct MatchGoal {
 };
 
 // One shot: a player's kick the server took (its kick count rose) whose decision says release
-// with kShoot, or kBreakaway with breakaway_shot. In flight until a goal, another player's touch
-// or a change of mode.
+// with kShoot, or kBreakaway with breakaway_shot, and that the ball left with (in play_on it is
+// beyond the kicker's kickable area after the cycle); not a kick of the penalty shoot-out. In
+// flight until a goal, another player's touch or a change of mode. (Passes: the same rules.)
 struct MatchShot {
   int time = 0;  // cycles, World::time after the releasing kick's cycle (its first show)
   Side side = Side::kLeft;
@@ -189,6 +190,7 @@ class MatchRecorder : public GameObserver {
   // and speed, for a pass receiver, and better_shot when set.
   void Annotate(const World& w, int slot, const agent::TeamDecision& d);
   Params params_;
+  double kickable2_ = 0.0;  // m^2, the kickable area squared
   std::array<const agent::TeamMember*, kMaxPlayers> members_{};
   bool keep_records_ = true;
   GameObserver* next_ = nullptr;
