@@ -24,7 +24,11 @@
 //    the clear at the latest kKickBy); the pass candidates and clear directions; cmu98's
 //    distance rule (kCmu98Reach, kOpenDistance); the stamina threshold; the touch detector's
 //    noise allowance; the lock on chasing its own kick (kOwnKickLock). CMUnited's
-//    CP_our_breakaway_kickable_buffer (1.5 m) is used for their-breakaway too.
+//    CP_our_breakaway_kickable_buffer (1.5 m) is used for their-breakaway too. A clear that
+//    would leave the ball running into its own goal (a fast shot one kick cannot send up the
+//    pitch) is replaced by the push that keeps it out; when no push does, the ball is caught
+//    even if the touch detector thinks a teammate kicked it last (it cannot tell a defender
+//    beside the shooter from the shooter: at worst the referee's back-pass free kick).
 //  - The shoot-out: rcssserver's rules (the goal nearest the ball is the one played on; the
 //    referee places the taker side's goalie); the defending goalie guards, then plays the ball
 //    as in play once the penalty is taken.
@@ -81,6 +85,15 @@ constexpr double kTouchNoise = 0.03;       // m/cycle: velocity change below thi
 // paper's goalie strategy 2 (runout(at=24), src/agent/goalie_runout.cc), the best of the
 // breakaway study's three goalies against every striker strategy
 constexpr double kRunOutDist = 24.0;
+
+// the kick giving the ball acceleration a (the power capped at maxpower)
+BodyCommand KickForAccel(const Params& p, const PlayerBelief& me, Vec2 ball, Vec2 a) {
+  const Vec2 rel = ball - me.pos;
+  const double rate = rcss::KickPowerRate(p, rcss::KickDirDiff(rel, me.body),
+                                          std::max(0.0, rcss::KickDistBall(p, rel.r())));
+  const double power = rate > 0.0 ? std::min(a.r() / rate, p.maxpower) : p.maxpower;
+  return BodyCommand::Kick(power, NormalizeDeg(a.th_deg() - me.body));
+}
 
 // whether own-frame point p lies inside the own penalty area shrunk by margin (m)
 bool InOwnArea(Vec2 p, double margin = 0.0) {
@@ -340,6 +353,11 @@ class TeamGoalie : public Agent, public TeamMember {
   BodyCommand ShootOutCatch(const Belief& b) const;
   // Whether the ball is shot at the goal it defends (detail::Goalie::ShotAtGoal's rule).
   bool ShotAtGoal(const Belief& b) const;
+  // The ball's velocity after KickToward(target) achieved achieved (0: none achievable).
+  Vec2 KickedVelocity(const Belief& b, Vec2 target, double achieved) const;
+  // Whether the ball from pos with velocity vel (global) would cross its own goal line between
+  // the posts.
+  bool EntersOwnGoal(Vec2 pos, Vec2 vel) const;
   // A penalty of the shoot-out (the goal nearest the ball is the one played on).
   BodyCommand Penalty(const Belief& b);
   // The kick of a pass or a clearance from where the ball is (kickable), filling decision_.
@@ -371,6 +389,7 @@ class TeamGoalie : public Agent, public TeamMember {
   int goal_kick_start_ = -1;  // cycles: when its side's goal kick started
   bool taker_lock_ = false;   // it took a set play: no touch until another player's
   int own_kick_time_ = -1;    // cycles: its last kick in play (it does not chase its own kick)
+  bool clear_enters_goal_ = false;  // KickOut's last clear leaves the ball's path in its goal
   PlayMode prev_mode_ = PlayMode::kNull;
 };
 
@@ -501,6 +520,7 @@ BodyCommand TeamGoalie::KickOut(const Belief& b, bool set_play) {
     if (second > last) std::swap(second, last);
   }
   const double offside_x = std::max({0.0, ball_own.x, second});
+  clear_enters_goal_ = false;
   decision_.set_play = set_play;
   decision_.kicked = true;
   decision_.release = true;
@@ -605,10 +625,65 @@ BodyCommand TeamGoalie::KickOut(const Belief& b, bool set_play) {
       best_clear_cmd = cmd;
     }
   }
+  // a fast ball toward its goal that one kick cannot send up the pitch: KickToward then only
+  // pushes it along the chosen direction and the ball may still run in (the goalie's weak
+  // "clear" of a shot it may not catch, the own goals of whole games). If the chosen kick
+  // leaves the ball's path in the goal mouth, the push (the kick's full acceleration in any
+  // direction) that keeps it out, the fastest up the pitch; if none does, the one leaving the
+  // ball slowest toward the goal.
+  clear_enters_goal_ = EntersOwnGoal(ball.pos, KickedVelocity(b, best_clear_target, best_achieved));
+  if (clear_enters_goal_) {
+    const Vec2 rel = ball.pos - me.pos;
+    const double rate = rcss::KickPowerRate(p, rcss::KickDirDiff(rel, me.body),
+                                            std::max(0.0, rcss::KickDistBall(p, rel.r())));
+    const double accel = std::min(rate * p.maxpower, p.ball_accel_max);
+    double best_push = -1e9;
+    for (int k = 0; k < 24; ++k) {
+      const Vec2 a = Vec2::FromPolarDeg(accel, 15.0 * k);
+      Vec2 v = ball.vel + a;
+      if (v.r() > p.ball_speed_max) v = v.with_length(p.ball_speed_max);
+      const Vec2 v_own = Own(v);
+      const double score = EntersOwnGoal(ball.pos, v) ? -100.0 + v_own.x : v_own.x;
+      if (score > best_push) {
+        best_push = score;
+        clear_enters_goal_ = score < -50.0;
+        best_clear_target = ball.pos + v * 10.0;
+        best_achieved = v.r();
+        best_clear_cmd = KickForAccel(p, me, ball.pos, a);
+      }
+    }
+  }
   decision_.action = TeamAction::kClear;
   decision_.target = best_clear_target;
   decision_.speed = best_achieved;
   return best_clear_cmd;
+}
+
+Vec2 TeamGoalie::KickedVelocity(const Belief& b, Vec2 target, double achieved) const {
+  // KickToward's outcome: the speed achieved toward target, or (none achievable) the ball's
+  // velocity plus the kick's full acceleration toward target (capped at ball_speed_max)
+  const Params& p = params();
+  const BallBelief& ball = b.ball();
+  const Vec2 u = (target - ball.pos).with_length(1.0);
+  if (achieved > 0.0) return u * achieved;
+  const Vec2 rel = ball.pos - b.me().pos;
+  const double rate = rcss::KickPowerRate(p, rcss::KickDirDiff(rel, b.me().body),
+                                          std::max(0.0, rcss::KickDistBall(p, rel.r())));
+  Vec2 v = ball.vel + u * std::min(rate * p.maxpower, p.ball_accel_max);
+  if (v.r() > p.ball_speed_max) v = v.with_length(p.ball_speed_max);
+  return v;
+}
+
+bool TeamGoalie::EntersOwnGoal(Vec2 pos, Vec2 vel) const {
+  // the ball from pos with velocity vel (rcssserver's decay, no one in its way) crosses its own
+  // goal line between the posts (with a metre's allowance for the noise)
+  const Params& p = params();
+  const Vec2 q = Own(pos), v = Own(vel);
+  if (v.x >= 0.0) return false;
+  const double dx = q.x + kHalfLength;
+  if (dx < 0.0 || dx > -v.x / (1.0 - p.ball_decay)) return false;
+  const double y = q.y + v.y * (dx / -v.x);
+  return std::fabs(y) <= p.goal_width * 0.5 + 1.0;
 }
 
 BodyCommand TeamGoalie::HeldBall(const Belief& b) {
@@ -722,9 +797,23 @@ BodyCommand TeamGoalie::InPlay(const Belief& b, bool shootout) {
   }
   const double area = p.kickable_area();
   if (me.pos.dist2(ball.pos) <= area * area) {
+    const TeamDecision before = decision_;
+    const BodyCommand kick = KickOut(b, false);
+    // the last resort: a ball that no kick keeps out of the goal is caught even when a
+    // teammate may have kicked it last (the tracker cannot tell a teammate beside the ball
+    // from the opponent who shot: at worst the referee's indirect free kick, not a goal)
+    if (!may_catch && clear_enters_goal_) {
+      const BodyCommand c = CatchIfPossible(p, b);
+      if (c.kind == BodyCommand::Kind::kCatch) {
+        decision_ = before;
+        decision_.action = TeamAction::kCatch;
+        decision_.target = ball.pos;
+        return c;
+      }
+    }
     own_kick_time_ = b.time();
     touches_.Mark();
-    return KickOut(b, false);
+    return kick;
   }
   // after its own kick in play it leaves a ball out of its area to the others (no chase of its
   // own pass or clearance) until another player touched it or kOwnKickLock cycles passed

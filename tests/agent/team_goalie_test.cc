@@ -246,6 +246,41 @@ TEST(TeamGoalieTest, TellsAnOpponentsHardKickFromATeammatesBesideTheBall) {
   }
 }
 
+// The goalie 1 m off its goal line facing along it (body -90: a ball passing on its +y side
+// is behind its body, at a poor kick power rate) and a teammate at (-46.4, 0.95) with the
+// ball 0.6 m ahead facing the goal: its full-power kick passes about 0.9 m beside the goalie
+// at over 2 m/cycle, 1 m from the line, where one kick of the goalie cannot keep it out.
+World FastBallPastTheGoalie(std::uint64_t seed) {
+  World w = WithGoalie(seed, {-51.5, 0.0}, -90.0);
+  AddPlayer(P(), w, Side::kLeft, 2, false, {-46.4, 0.95}, 180.0);
+  TrainerMoveBall(w, {-47.0, 0.95});
+  return w;
+}
+
+TEST(TeamGoalieTest, CatchesABallNoKickKeepsOutEvenIfATeammateKickedIt) {
+  // the last resort: the back-pass rule forbids the catch, but no kick keeps the ball out of
+  // the goal: caught (the referee's back-pass free kick), never a goal. (A ball that hits the
+  // goalie's body is cleared as before.)
+  for (const TeamKind kind : {TeamKind::kCmu99, TeamKind::kCmu98}) {
+    int caught_seeds = 0;
+    for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+      World w = FastBallPastTheGoalie(seed);
+      auto g = MakeGoalie(kind);
+      Driver run{g.get(), {}};
+      bool caught = false, conceded = false;
+      run.Play(w, 30, KickAtStart(SlotOf(Side::kLeft, 2), 100.0),
+               [&](int, const Events& e, const TeamDecision&) {
+                 caught = caught || e.caught || e.mode_after == PlayMode::kBackPassLeft;
+                 conceded = conceded || e.goal == Side::kRight;
+                 return !caught && !conceded && w.play_mode == PlayMode::kPlayOn;
+               });
+      EXPECT_FALSE(conceded) << "seed " << seed;
+      if (caught) ++caught_seeds;
+    }
+    EXPECT_GE(caught_seeds, 2);
+  }
+}
+
 // The breakaway study's scene (src/experiment/breakaway.cc, StartTrial): the left striker and
 // the ball 30 m from the right goal's centre at a bearing spread evenly over +-15 deg, the
 // right goalie 1 m in front of the goal centre; trials of at most 300 cycles on the paper's

@@ -48,6 +48,8 @@ const std::vector<std::string>& Subcommands() {
       "breakaway --striker s1 --goalie g1 --cycles 200 --threads 1",
       "shot --ball 40,0 --goalie 50,0 --json",
       "params",
+      "match cmu99 cmu98 --half-time 5 --set nr_extra_halfs=0",
+      "games --games 1 --scale 1 --no-self-play --threads 1 --set half_time=5",
   };
   return kRuns;
 }
