@@ -28,7 +28,14 @@ HomeRole LineDefaults(Line line) {
       r.min_x = -51.0, r.max_x = -47.0, r.min_y = -6.0, r.max_y = 6.0;
       break;
     case Line::kDefense:
-      r.shift = {0.5, 0.3};
+      // a far smaller shift than the other lines': the back four holds its line (x within
+      // -37.9..-22.1 m for the full-backs) instead of dropping to the goal line with a ball in
+      // our third, and a full-back is pushed outward by at most 5.1 m, so for a ball on its wing
+      // level with our penalty area it is the nearest field player (tested). (0.5, 0.3), the
+      // other lines' shift, sent full-back 2 to (-44, -28) for a ball at (-35, -20), 12 m
+      // away, while midfielder 6 stood 7 m away: the full-backs touched nothing in most games.
+      // x >= -44 m only binds for homes other than ours (FromHomes).
+      r.shift = {0.15, 0.15};
       r.min_x = -44.0, r.max_x = -2.0, r.min_y = -32.0, r.max_y = 32.0;
       break;
     case Line::kMidfield:

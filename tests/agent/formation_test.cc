@@ -108,15 +108,43 @@ TEST(FormationTest, PositionsShiftWithTheBallMonotonically) {
   }
   // the exact rule for a midfielder: home + (0.5, 0.3) * ball
   EXPECT_EQ(f.Position(7, {20, 10}), (Vec2{-14.0 + 10.0, 3.0}));
-  // the defenders' rule with the ball on their goal line and on ours (clamped at x = -44)
-  EXPECT_EQ(f.Position(3, {52.5, 0}).x, -32.0 + 26.25);
-  EXPECT_EQ(f.Position(3, {-52.5, 0}).x, -44.0);
+  // the defenders' rule, home + (0.15, 0.15) * ball, with the ball on their goal line and on ours
+  EXPECT_DOUBLE_EQ(f.Position(3, {52.5, 0}).x, -32.0 + 0.15 * 52.5);
+  EXPECT_DOUBLE_EQ(f.Position(3, {-52.5, 0}).x, -32.0 - 0.15 * 52.5);
+  EXPECT_DOUBLE_EQ(f.Position(2, {-35.0, -20.0}).y, -22.0 - 3.0);
   // the goalie: -49 - 0.05 * 52.5 = -51.625 is clamped to its range, 1.5 m before the goal line
   EXPECT_EQ(f.Position(1, {-52.5, 0}).x, -51.0);
   EXPECT_EQ(f.Position(1, {-20.0, 0}).x, -49.0 - 0.05 * 20.0);
   EXPECT_EQ(f.Position(1, {52.5, 34}), (Vec2{-47.0, 0.15 * 34.0}));
   // a ball off the pitch counts as on its edge
   EXPECT_EQ(f.Position(9, {80, 60}), f.Position(9, {52.5, 34}));
+}
+
+// A ball on a wing in our third, level with our penalty area or deeper (x <= -34 m, outside
+// the penalty area's width: |y| >= 20.16 m), is nearer the full-back of that wing (unum 2 for
+// y < 0, 5 for y > 0) than any other field player's position. With the old rule (defenders
+// shifting 0.5 / 0.3 like the other lines) the wide midfielder was nearer, e.g. for the ball
+// at (-35, -20): full-back 2 at (-44, -28), 12 m away, midfielder 6 at (-29.5, -24), 7 m.
+TEST(FormationTest, TheFullBackIsNearestABallOnItsWingInOurThird) {
+  const Formation f = Formation::CMUnitedLike();
+  const double wing = Params::kPenaltyAreaWidth / 2.0;
+  int balls = 0;
+  for (double x = -kHalfLength; x <= -34.0; x += 0.5) {
+    for (double ay = wing; ay <= kHalfWidth; ay += 0.5) {
+      for (const double y : {-ay, ay}) {
+        const Vec2 ball{x, y};
+        const int back = y < 0 ? 2 : 5;
+        const double d = (f.Position(back, ball) - ball).r();
+        for (int u = 2; u <= 11; ++u) {
+          if (u == back) continue;
+          ASSERT_LT(d, (f.Position(u, ball) - ball).r())
+              << "ball " << x << "," << y << ": unum " << u << " is nearer than " << back;
+        }
+        ++balls;
+      }
+    }
+  }
+  EXPECT_GT(balls, 1000);
 }
 
 TEST(FormationTest, TheRightTeamsFormationMirrorsTheLeftTeams) {

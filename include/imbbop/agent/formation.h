@@ -6,8 +6,11 @@
 // per role (United-2002's default formation "433"), roles 1 = goalie, then defenders,
 // midfielders, forwards. Nothing public gives their coordinates or shift rule, so every number
 // below is ours: the home positions, the shift fractions (0.5 of the ball's x and 0.3 of its y
-// for the field players, 0.05 / 0.15 for the goalie), the ranges per line (defenders never
-// beyond x = -2 m, the goalie within x in [-51, -47] m and |y| <= 6 m) and the kick-off
+// for midfielders and forwards; 0.15 / 0.15 for the defenders, who so hold their line rather
+// than drop to the goal line with the ball in our third, a full-back being the field player
+// nearest a ball on its wing level with our penalty area; 0.05 / 0.15 for the
+// goalie), the ranges per line (defenders within x in [-44, -2] m, the goalie within x in
+// [-51, -47] m and |y| <= 6 m) and the kick-off
 // positions (field players at least 10 m from the centre when the opponents kick off, more
 // than the 9.15 m + player size rcssserver's placement demands; the taker 0.5 m behind the
 // ball). The pitch limits (105 m x 68 m) and the 9.15 m circle are rcssserver's.
