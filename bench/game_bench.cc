@@ -219,6 +219,7 @@ void BM_Match(benchmark::State& state, const char* left, const char* right) {
 }
 BENCHMARK_CAPTURE(BM_Match, cmu99_vs_cmu98, "cmu99", "cmu98")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Match, cmu98_vs_cmu98, "cmu98", "cmu98")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Match, cmu99_vs_cmu99, "cmu99", "cmu99")->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace imbbop

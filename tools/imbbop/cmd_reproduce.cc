@@ -83,7 +83,7 @@ void AddReproduce(CLI::App& app) {
       "tests each of the paper's findings (supported / contradicted / not significant).\n"
       "With --table1, then the paper's Table 1 on the first profile (as `imbbop games`): five\n"
       "versions of cmu99 (breakaway s1..s5) against cmu98 plus the self-play rows, --games\n"
-      "games per row (the paper's 9) and --games-scale times that (default 15: 135 games per\n"
+      "games per row (the paper's 9) and --games-scale times that (default 20: 180 games per\n"
       "row, chosen to keep `make run` under 3 minutes on 2 cores), into DIR/games.json,\n"
       "DIR/games.csv, DIR/table1.png and a Table 1 section of DIR/report.md.\n"
       "This is what `make run` runs (with --table1).");
@@ -120,7 +120,7 @@ void AddReproduce(CLI::App& app) {
       ->transform(Integer<std::int64_t>())
       ->capture_default_str();
   auto games = std::make_shared<int>(9);
-  auto games_scale = std::make_shared<int>(15);
+  auto games_scale = std::make_shared<int>(20);
   auto with_games = std::make_shared<bool>(false);
   cmd->add_option("--games", *games, "Table 1: games per row at the paper's budget (the paper: 9)")
       ->transform(Integer<int>())
