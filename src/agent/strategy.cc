@@ -8,36 +8,18 @@
 #include <set>
 
 #include "imbbop/io/escape.h"
+#include "spec_text.h"
 #include "strategies.h"
 
 namespace imbbop::agent {
 namespace {
 
 std::string Trim(std::string_view s) {
-  const auto b = s.find_first_not_of(" \t");
-  if (b == std::string_view::npos) return {};
-  const auto e = s.find_last_not_of(" \t");
-  return std::string(s.substr(b, e - b + 1));
+  return std::string(detail::TrimSpec(s));
 }
 
-// the shortest text that reads back as v (so distinct values never print alike)
-std::string Num(double v) {
-  std::array<char, 64> buf{};
-  const auto [end, ec] = std::to_chars(buf.data(), buf.data() + buf.size(), v);
-  if (ec != std::errc()) return "?";
-  return std::string(buf.data(), end);
-}
-
-// the whole of text as a finite number, or false
-bool ParseNumber(const std::string& text, double& out) {
-  double v = 0.0;
-  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (text.empty() || ec != std::errc() || ptr != text.data() + text.size() || !std::isfinite(v)) {
-    return false;
-  }
-  out = v;
-  return true;
-}
+constexpr auto& Num = detail::SpecNumber;
+constexpr auto& ParseNumber = detail::ParseSpecNumber;
 
 // v rounded to 12 significant digits: LO + k*STEP without binary noise (0.3, not
 // 0.30000000000000004)

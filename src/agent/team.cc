@@ -7,37 +7,16 @@
 #include <string>
 #include <system_error>
 
+#include "spec_text.h"
 #include "team_internal.h"
 
 namespace imbbop::agent {
 
 namespace {
 
-// the shortest text that reads back as v
-std::string Num(double v) {
-  std::array<char, 64> buf{};
-  const auto [end, ec] = std::to_chars(buf.data(), buf.data() + buf.size(), v);
-  if (ec != std::errc()) return "?";
-  return std::string(buf.data(), end);
-}
-
-// the whole of text as a finite number, or false
-bool ParseNumber(std::string_view text, double& out) {
-  double v = 0.0;
-  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (text.empty() || ec != std::errc() || ptr != text.data() + text.size() || !std::isfinite(v)) {
-    return false;
-  }
-  out = v;
-  return true;
-}
-
-std::string_view Trim(std::string_view s) {
-  const auto b = s.find_first_not_of(" \t");
-  if (b == std::string_view::npos) return {};
-  const auto e = s.find_last_not_of(" \t");
-  return s.substr(b, e - b + 1);
-}
+constexpr auto& Num = detail::SpecNumber;
+constexpr auto& ParseNumber = detail::ParseSpecNumber;
+constexpr auto& Trim = detail::TrimSpec;
 
 // the default breakaway strategy of kind (the paper: CMUnited-99's s1, CMUnited-98's s4)
 const char* DefaultBreakaway(TeamKind kind) {

@@ -502,6 +502,16 @@ class FieldPlayer : public Agent, public TeamMember {
     BodyCommand kick;
   };
 
+  // Sends the pass c (found): its kick, recorded as the pass releasing the ball to its receiver.
+  void SendPass(const PassChoice& c, PlayerCommands& out) {
+    out.body = c.kick;
+    dec_.action = TeamAction::kPass;
+    dec_.kicked = dec_.release = true;
+    dec_.receiver = c.receiver;
+    dec_.target = c.target;
+    dec_.speed = c.speed;
+  }
+
   // the one-kick pass to teammate unum at reception (global, m), rated by the ideal-opponent
   // pass model as it will be sent (the speed the kick achieves)
   PassChoice RatePass(const Belief& b, int unum, bool geometric) {
@@ -868,12 +878,7 @@ void FieldPlayer::WithBall99(const Belief& b, PlayerCommands& out) {
         const PassChoice c = RatePass(b, unum, false);
         dec_.pass_margin = c.margin;
         if (c.found) {
-          out.body = c.kick;
-          dec_.action = TeamAction::kPass;
-          dec_.kicked = dec_.release = true;
-          dec_.receiver = unum;
-          dec_.target = c.target;
-          dec_.speed = c.speed;
+          SendPass(c, out);
           return;
         }
       }
@@ -903,12 +908,7 @@ void FieldPlayer::WithBall99(const Belief& b, PlayerCommands& out) {
   // d) the pass the opponents cannot reach first
   const PassChoice c = BestPass(b, false, true);
   if (c.found) {
-    out.body = c.kick;
-    dec_.action = TeamAction::kPass;
-    dec_.kicked = dec_.release = true;
-    dec_.receiver = c.receiver;
-    dec_.target = c.target;
-    dec_.speed = c.speed;
+    SendPass(c, out);
     dec_.pass_margin = c.margin;
     return;
   }
@@ -939,13 +939,14 @@ void FieldPlayer::WithBall98(const Belief& b, PlayerCommands& out) {
     shoot = between <= config_.max_between;
   }
   const bool near = goal_dist <= config_.shot_range;
-  if (shoot || near) {
-    bool clear_around = true;
-    for (int i = 0; i < n; ++i) {
-      if (opp[static_cast<std::size_t>(i)]->pos.dist(b.me().pos) < config_.dribble_clear) {
-        clear_around = false;
-      }
+  // dribble while no opponent is within dribble_clear
+  bool clear_around = true;
+  for (int i = 0; i < n; ++i) {
+    if (opp[static_cast<std::size_t>(i)]->pos.dist(b.me().pos) < config_.dribble_clear) {
+      clear_around = false;
     }
+  }
+  if (shoot || near) {
     if (!shoot && clear_around) {
       Dribbling(b, out);
       return;
@@ -958,24 +959,13 @@ void FieldPlayer::WithBall98(const Belief& b, PlayerCommands& out) {
     Dribbling(b, out);
     return;
   }
-  bool clear_around = true;
-  for (int i = 0; i < n; ++i) {
-    if (opp[static_cast<std::size_t>(i)]->pos.dist(b.me().pos) < config_.dribble_clear) {
-      clear_around = false;
-    }
-  }
   if (clear_around) {
     Dribbling(b, out);
     return;
   }
   const PassChoice c = BestPass(b, true, true);
   if (c.found) {
-    out.body = c.kick;
-    dec_.action = TeamAction::kPass;
-    dec_.kicked = dec_.release = true;
-    dec_.receiver = c.receiver;
-    dec_.target = c.target;
-    dec_.speed = c.speed;
+    SendPass(c, out);
     return;
   }
   if (!Clear(b, out)) Hold(b, out);
@@ -1076,11 +1066,7 @@ void FieldPlayer::SetPlay(const Belief& b, Side taker_side, PlayerCommands& out)
     return;
   }
   if (c.found) {
-    out.body = c.kick;
-    dec_.action = TeamAction::kPass;
-    dec_.receiver = c.receiver;
-    dec_.target = c.target;
-    dec_.speed = c.speed;
+    SendPass(c, out);
     if (config_.kind == TeamKind::kCmu99) dec_.pass_margin = c.margin;
   } else if (!Clear(b, out)) {
     Hold(b, out);
