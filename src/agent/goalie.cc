@@ -50,16 +50,19 @@ PlayerCommands Goalie::Decide(const Belief& b) {
     out.body = Intercept(params, b, params.catchable_area_l * 0.8);
     return out;
   }
+  out.body = GuardCommand(params, b);
+  return out;
+}
+
+BodyCommand Goalie::GuardCommand(const Params& params, const Belief& b) {
   const Vec2 guard = GuardPoint(b);
   const PlayerBelief& me = b.me();
   if (me.pos.dist(guard) < 0.5) {
     // in place: face the ball
     const double diff = NormalizeDeg((b.ball().pos - me.pos).th_deg() - me.body);
-    out.body = std::fabs(diff) > 10.0 ? BodyCommand::Turn(diff) : BodyCommand::Turn(0.0);
-    return out;
+    return std::fabs(diff) > 10.0 ? BodyCommand::Turn(diff) : BodyCommand::Turn(0.0);
   }
-  out.body = GoTo(params, me, guard, me.pos.dist(guard) > 2.0 ? 100.0 : 50.0, 15.0, 0.5);
-  return out;
+  return GoTo(params, me, guard, me.pos.dist(guard) > 2.0 ? 100.0 : 50.0, 15.0, 0.5);
 }
 
 }  // namespace imbbop::agent::detail

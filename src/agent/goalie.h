@@ -24,6 +24,9 @@ class Goalie : public Agent, public BreakawayGoalie {
   // Whether the ball has been shot at the goalie's goal (fast, heading at the goal line, no
   // opponent on it).
   static bool ShotAtGoal(const Params& params, const Belief& b);
+  // The guard behaviour's command: to the guarding point (full power beyond 2 m, else half),
+  // and in place (within 0.5 m) a turn to face the ball.
+  static BodyCommand GuardCommand(const Params& params, const Belief& b);
 
  protected:
   // Whether to leave the line and go for the ball now, before any shot.

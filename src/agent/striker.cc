@@ -83,10 +83,9 @@ void Striker::Reset() {
   decided_ = false;
 }
 
-void Striker::Record(const Belief& b, const ShotContext& c, const model::ShotModel& shots,
-                     int chosen, bool at_end) {
+void Striker::FillRecord(const Belief& b, const ShotContext& c, const model::ShotModel& shots,
+                         int chosen, bool at_end, DecisionRecord& r) const {
   c.Rate();  // rating is pure: forcing it changes no decision
-  DecisionRecord& r = record_;
   r.time = b.time();
   r.side = b.me().side;
   r.unum = b.me().unum;
@@ -107,6 +106,11 @@ void Striker::Record(const Belief& b, const ShotContext& c, const model::ShotMod
   r.goal_distance = c.goal_distance;
   r.at_end = at_end;
   r.shoot = false;
+}
+
+void Striker::Record(const Belief& b, const ShotContext& c, const model::ShotModel& shots,
+                     int chosen, bool at_end) {
+  FillRecord(b, c, shots, chosen, at_end, record_);
   decided_ = true;
 }
 
@@ -131,6 +135,83 @@ bool Striker::ContinueShot(const Belief& b, PlayerCommands& out) {
   return true;
 }
 
+bool Striker::WouldContinueShot(const Belief& b, bool kickable) const {
+  if (!shooting_ || !kickable) return false;
+  model::ShotPlan plan;
+  bool replanned = false;
+  FollowShot(*planner_, b, committed_, kicks_done_, target_, &plan, &replanned);
+  return plan.valid;
+}
+
+double Striker::AcrossY(const Belief& b) const {
+  if (across_y_ != 0.0) return across_y_;
+  return b.ball().pos.y > 0.0 ? -options_.across_y : options_.across_y;
+}
+
+void Striker::Prepare(const Belief& b, double across_y, ShotContext& c, int& chosen, bool& at_end,
+                      Vec2& across) const {
+  const Params& params = this->params();
+  const PlayerBelief& me = b.me();
+  const BallBelief& ball = b.ball();
+  const Vec2 goal = rcss::AttackedGoal(me.side);
+  const double sign = goal.x > 0.0 ? 1.0 : -1.0;
+  c.striker_ = this;
+  c.belief_ = &b;
+  c.goal_distance = ball.pos.dist(goal);
+  c.cycles_to_steal = model::kNever;
+  const PlayerBelief* g = b.OpponentGoalie();
+  c.goalie_ = g;
+  // the shot-target: of the two, the one whose line from the ball is further from the goalie
+  const model::ShotModel& shots = Shots(b);
+  chosen = g != nullptr ? shots.ChooseTarget(ball.pos, g->pos) : (ball.pos.y > 0.0 ? 0 : 1);
+  c.nominal_target_ = shots.targets()[chosen];
+  if (g != nullptr) {
+    c.cycles_to_steal =
+        model::CyclesToSteal(params, ball.pos, me.pos, g->estimate()).cycles_to_steal;
+  }
+  // dribble toward a point slightly across the front of the goal, on the side away from where
+  // the breakaway started (chosen once, so the target does not flip as the ball crosses y = 0);
+  // at it, shoot regardless
+  across = Vec2{goal.x - sign * options_.across_x, across_y};
+  at_end = ball.pos.dist(across) < options_.end_radius || sign * ball.pos.x > goal.x * sign - 3.0;
+}
+
+bool Striker::AtEnd(const Belief& b) const {
+  const Vec2 goal = rcss::AttackedGoal(b.me().side);
+  const double sign = goal.x > 0.0 ? 1.0 : -1.0;
+  const Vec2 ball = b.ball().pos;
+  const Vec2 across{goal.x - sign * options_.across_x, AcrossY(b)};
+  return ball.dist(across) < options_.end_radius || sign * ball.x > goal.x * sign - 3.0;
+}
+
+void Striker::PreviewDecision(const Belief& b, Preview& out) const {
+  out.kickable = false;
+  out.continuing = false;
+  out.decides = false;
+  out.has_input = false;
+  out.record = DecisionRecord{};
+  if (b.play_mode() != PlayMode::kPlayOn) return;
+  const double area = params().kickable_area();
+  out.kickable = b.ball().pos.dist2(b.me().pos) <= area * area;
+  out.continuing = WouldContinueShot(b, out.kickable);
+  if (!out.kickable || out.continuing) return;
+  ShotContext c;
+  int chosen = 0;
+  bool at_end = false;
+  Vec2 across;
+  Prepare(b, AcrossY(b), c, chosen, at_end, across);
+  FillRecord(b, c, Shots(b), chosen, at_end, out.record);
+  out.decides = true;
+  if (c.goalie_ != nullptr && c.plan_.valid) {
+    out.has_input = true;
+    out.input.ball = c.plan_.release;
+    out.input.speed = c.plan_.speed;
+    out.input.kick_cycles = c.plan_.kicks;
+    out.input.goalie = c.goalie_->estimate();
+    out.input.goalie_body = c.goalie_->body;
+  }
+}
+
 PlayerCommands Striker::Decide(const Belief& b) {
   PlayerCommands out;
   decided_ = false;
@@ -140,8 +221,6 @@ PlayerCommands Striker::Decide(const Belief& b) {
   const BallBelief& ball = b.ball();
   const double area = params.kickable_area();
   const bool kickable = ball.pos.dist2(me.pos) <= area * area;
-  const Vec2 goal = rcss::AttackedGoal(me.side);
-  const double sign = goal.x > 0.0 ? 1.0 : -1.0;
 
   // the kicks after the first of a shot
   if (shooting_) {
@@ -153,29 +232,13 @@ PlayerCommands Striker::Decide(const Belief& b) {
     return out;
   }
 
+  if (across_y_ == 0.0) across_y_ = AcrossY(b);
   ShotContext c;
-  c.striker_ = this;
-  c.belief_ = &b;
-  c.goal_distance = ball.pos.dist(goal);
-  c.cycles_to_steal = model::kNever;
-  const PlayerBelief* g = b.OpponentGoalie();
-  c.goalie_ = g;
-  // the shot-target: of the two, the one whose line from the ball is further from the goalie
+  int chosen = 0;
+  bool at_end = false;
+  Vec2 across;
+  Prepare(b, across_y_, c, chosen, at_end, across);
   const model::ShotModel& shots = Shots(b);
-  const int chosen =
-      g != nullptr ? shots.ChooseTarget(ball.pos, g->pos) : (ball.pos.y > 0.0 ? 0 : 1);
-  c.nominal_target_ = shots.targets()[chosen];
-  if (g != nullptr) {
-    c.cycles_to_steal =
-        model::CyclesToSteal(params, ball.pos, me.pos, g->estimate()).cycles_to_steal;
-  }
-  // dribble toward a point slightly across the front of the goal, on the side away from where
-  // the breakaway started (chosen once, so the target does not flip as the ball crosses y = 0);
-  // at it, shoot regardless
-  if (across_y_ == 0.0) across_y_ = ball.pos.y > 0.0 ? -options_.across_y : options_.across_y;
-  const Vec2 across{goal.x - sign * options_.across_x, across_y_};
-  const bool at_end =
-      ball.pos.dist(across) < options_.end_radius || sign * ball.pos.x > goal.x * sign - 3.0;
   if (recording_) Record(b, c, shots, chosen, at_end);
   if ((at_end || ShouldShoot(c)) && c.plan().valid) {
     if (recording_) record_.shoot = true;

@@ -92,12 +92,37 @@ class Striker : public Agent, public BreakawayStriker {
   }
   const DecisionRecord* last_decision() const override { return decided_ ? &record_ : nullptr; }
 
+  // What Decide would do on a belief, computed without changing any state.
+  struct Preview {
+    bool kickable = false;    // the ball is within the kickable area
+    bool continuing = false;  // the kicks of a shot under way continue
+    bool decides = false;     // record is filled
+    DecisionRecord record;    // the shot Decide would rate (rated: always, when decides)
+    bool has_input = false;   // input holds the rated shot (a goalie and a plan)
+    model::ShotInput input;   // the rated shot: ball at release, plan speed and kicks
+  };
+  // Fills out with what Decide would do on b, changing no state: whether the ball is kickable,
+  // whether the kicks of a shot under way continue, and, if it would decide afresh (kickable,
+  // play on, no shot continuing), the record its decision would fill (shoot left false) and,
+  // with a goalie and a plan, the rated shot as the ideal goalie model's input.
+  void PreviewDecision(const Belief& b, Preview& out) const;
+
  protected:
   // Whether to shoot now.
   virtual bool ShouldShoot(const ShotContext& c) const = 0;
   // Builds the kick planner and the ideal goalie models from the parameters.
   void OnStart() override;
   PlayerCommands Decide(const Belief& belief) override;
+  // Whether at_end holds on b with the ball (the dribble's end: it shoots whatever ShouldShoot).
+  bool AtEnd(const Belief& b) const;
+  // Whether a shot's kicks are under way (between its first and final kick).
+  bool shooting() const { return shooting_; }
+  // Drops a shot under way (a subclass that sent another kick instead).
+  void ForgetShot() { shooting_ = false; }
+  // Marks the last Act as not a decision (a subclass that sent its own command).
+  void ClearDecision() { decided_ = false; }
+  // The ideal goalie model for the side b's believer plays on.
+  const model::ShotModel& ShotsFor(const Belief& b) const { return Shots(b); }
 
  private:
   friend class ShotContext;
@@ -107,6 +132,18 @@ class Striker : public Agent, public BreakawayStriker {
   }
   // Sends this cycle's kick of the shot being made (committed_); false if the ball is lost.
   bool ContinueShot(const Belief& b, PlayerCommands& out);
+  // Whether ContinueShot would send a kick on b (a shot under way, the ball kickable, still
+  // planned), changing nothing.
+  bool WouldContinueShot(const Belief& b, bool kickable) const;
+  // Fills c (not rated), chosen and at_end, across for a decision on b with the ball, the
+  // dribble's side across_y (m).
+  void Prepare(const Belief& b, double across_y, ShotContext& c, int& chosen, bool& at_end,
+               Vec2& across) const;
+  // The dribble's side Decide uses on b (chosen on the first decision of a trial).
+  double AcrossY(const Belief& b) const;
+  // Fills r from this cycle's context c (rating it) before the decision.
+  void FillRecord(const Belief& b, const ShotContext& c, const model::ShotModel& shots, int chosen,
+                  bool at_end, DecisionRecord& r) const;
   // Fills record_ from this cycle's context c (rating it) before the decision.
   void Record(const Belief& b, const ShotContext& c, const model::ShotModel& shots, int chosen,
               bool at_end);
@@ -115,9 +152,9 @@ class Striker : public Agent, public BreakawayStriker {
   // built by OnStart:
   std::optional<model::KickPlanner> planner_;     // the striker's own kicks: the shot it makes
   std::optional<model::ShotModel> left_, right_;  // the ideal goalie model attacking either goal
-  bool shooting_ = false;          // between the first and the final kick of a shot
-  model::ShotPlan committed_;      // the shot being made (its plan when it began, or re-planned)
-  int kicks_done_ = 0;             // kicks of committed_ sent
+  bool shooting_ = false;                         // between the first and the final kick of a shot
+  model::ShotPlan committed_;  // the shot being made (its plan when it began, or re-planned)
+  int kicks_done_ = 0;         // kicks of committed_ sent
   Vec2 target_;
   double across_y_ = 0.0;  // m, the dribble target's side, chosen once per trial (0: not yet)
   std::optional<ShotRecord> shot_;

@@ -19,24 +19,45 @@ void WorldModel::Forget() {
   b.play_mode_ = PlayMode::kBeforeKickOff;
 }
 
+namespace {
+
+// one enabled player's exact belief
+void Identify(const Player& p, PlayerBelief& q) {
+  q.known = true;
+  q.side = p.side;
+  q.unum = p.unum;
+  q.goalie = p.goalie;
+  q.pos = p.pos;
+  q.vel = p.vel;
+  q.body = p.body;
+  q.age = 0;
+}
+
+}  // namespace
+
 void WorldModel::UpdateFromFullState(const World& w) {
+  Belief& b = belief_;
+  for (int s = 0; s < kMaxPlayers; ++s) {
+    const Player& p = w.players[s];
+    if (p.enabled) {
+      Identify(p, b.identified_[s]);
+    } else {
+      b.identified_[s].known = false;
+    }
+  }
+  UpdateRest(w);
+}
+
+void WorldModel::UpdateFromFullState(const World& w, std::span<const int> slots) {
+  for (const int s : slots) Identify(w.players[s], belief_.identified_[s]);
+  UpdateRest(w);
+}
+
+void WorldModel::UpdateRest(const World& w) {
   Belief& b = belief_;
   b.time_ = w.time;
   b.play_mode_ = w.play_mode;
   b.ball_ = {w.ball.pos, w.ball.vel, 0};
-  for (int s = 0; s < kMaxPlayers; ++s) {
-    const Player& p = w.players[s];
-    PlayerBelief& q = b.identified_[s];
-    q.known = p.enabled;
-    if (!p.enabled) continue;
-    q.side = p.side;
-    q.unum = p.unum;
-    q.goalie = p.goalie;
-    q.pos = p.pos;
-    q.vel = p.vel;
-    q.body = p.body;
-    q.age = 0;
-  }
   b.unidentified_count_ = 0;  // the full state names everyone
   const int self = SlotOf(b.side_, b.unum_);
   const Player& me = w.players[self];

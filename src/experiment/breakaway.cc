@@ -38,86 +38,67 @@ void StartTrial(const Params& params, const TrialSetup& setup, World& w) {
   TrainerRecover(params, w);
 }
 
+void TrialJudge::Begin(const World& w, std::uint64_t seed) {
+  rec_ = TrialRecord{};
+  rec_.seed = seed;
+  trial_start_ = w.time;
+  rec_.start_x = w.ball.pos.x;
+  rec_.start_y = w.ball.pos.y;
+  released_ = rebound_ = post_ = false;
+  shot_time_ = -1;
+}
+
+bool TrialJudge::Observe(const Params& params, const TrialSetup& setup, const World& w,
+                         const Events& ev, const std::optional<agent::ShotRecord>& shot) {
+  ++rec_.cycles;
+  if (!released_ && shot && shot->release_time >= 0) {
+    // the final kick was this cycle's: the speed it gave (before this cycle's decay)
+    released_ = true;
+    shot_time_ = shot->time;
+    rec_.shot_speed = w.ball.vel.r() / params.ball_decay;
+  } else if (released_ && shot && shot->time != shot_time_) {
+    rebound_ = true;  // the striker shot again
+  }
+  if (released_) {
+    // anything that touches the ball after the shot makes a later catch a rebound's
+    if (ev.ball_hit_post) post_ = rebound_ = true;
+    for (const Player& p : w.players) rebound_ = rebound_ || (p.enabled && p.collided_ball);
+  }
+  if (ev.goal == Side::kLeft) {
+    rec_.cause = Cause::kGoal;
+  } else if (w.ball_catcher == kGoalie) {
+    rec_.cause = !released_ ? Cause::kCaughtBeforeShot
+                 : rebound_ ? Cause::kCaughtAfterRebound
+                            : Cause::kCaughtFromShot;
+    rec_.goalie_x = w.ball.pos.x;
+    rec_.goalie_y = w.ball.pos.y;
+  } else if (w.play_mode != PlayMode::kPlayOn) {
+    // over the attacked goal line outside the goal: a goal kick, or a corner off the goalie
+    const bool over_goal_line =
+        w.play_mode == PlayMode::kGoalKickRight || w.play_mode == PlayMode::kCornerKickLeft;
+    rec_.cause = !released_       ? Cause::kOutOfPlay
+                 : post_          ? Cause::kPost
+                 : over_goal_line ? Cause::kWide
+                                  : Cause::kOutOfPlay;
+  } else if (rec_.cycles >= setup.trial_cycle_limit) {
+    rec_.cause = Cause::kTimeout;
+  } else {
+    return false;
+  }
+  if (shot) {
+    rec_.shot = true;
+    rec_.decision_cycle = shot->time - trial_start_;
+    rec_.decision_distance = shot->goal_distance;
+    rec_.shot_margin = shot->shot_margin;
+    rec_.cycles_to_steal = shot->cycles_to_steal;
+    rec_.model_shot_speed = shot->model_speed;
+    rec_.model_kicks = shot->model_kicks;
+    rec_.kicks = shot->kicks;
+  }
+  return true;
+}
+
 namespace {
-
-// one trial's accounting, cycle by cycle
-class TrialTracker {
- public:
-  void Begin(const World& w, std::uint64_t seed) {
-    rec_ = TrialRecord{};
-    rec_.seed = seed;
-    trial_start_ = w.time;
-    rec_.start_x = w.ball.pos.x;
-    rec_.start_y = w.ball.pos.y;
-    released_ = rebound_ = post_ = false;
-  }
-  // after each step; true once the trial is over (rec() then holds it)
-  bool Observe(const Params& params, const TrialSetup& setup, const World& w, const Events& ev,
-               const agent::Agent& striker) {
-    ++rec_.cycles;
-    // the striker's shot, if it reports one (agent/breakaway_report.h; cast once per agent)
-    if (&striker != striker_) {
-      striker_ = &striker;
-      reporter_ = dynamic_cast<const agent::BreakawayStriker*>(&striker);
-    }
-    const std::optional<agent::ShotRecord> shot =
-        reporter_ != nullptr ? reporter_->shot() : std::nullopt;
-    if (!released_ && shot && shot->release_time >= 0) {
-      // the final kick was this cycle's: the speed it gave (before this cycle's decay)
-      released_ = true;
-      shot_time_ = shot->time;
-      rec_.shot_speed = w.ball.vel.r() / params.ball_decay;
-    } else if (released_ && shot && shot->time != shot_time_) {
-      rebound_ = true;  // the striker shot again
-    }
-    if (released_) {
-      // anything that touches the ball after the shot makes a later catch a rebound's
-      if (ev.ball_hit_post) post_ = rebound_ = true;
-      for (const Player& p : w.players) rebound_ = rebound_ || (p.enabled && p.collided_ball);
-    }
-    if (ev.goal == Side::kLeft) {
-      rec_.cause = Cause::kGoal;
-    } else if (w.ball_catcher == kGoalie) {
-      rec_.cause = !released_ ? Cause::kCaughtBeforeShot
-                   : rebound_ ? Cause::kCaughtAfterRebound
-                              : Cause::kCaughtFromShot;
-      rec_.goalie_x = w.ball.pos.x;
-      rec_.goalie_y = w.ball.pos.y;
-    } else if (w.play_mode != PlayMode::kPlayOn) {
-      // over the attacked goal line outside the goal: a goal kick, or a corner off the goalie
-      const bool over_goal_line =
-          w.play_mode == PlayMode::kGoalKickRight || w.play_mode == PlayMode::kCornerKickLeft;
-      rec_.cause = !released_       ? Cause::kOutOfPlay
-                   : post_          ? Cause::kPost
-                   : over_goal_line ? Cause::kWide
-                                    : Cause::kOutOfPlay;
-    } else if (rec_.cycles >= setup.trial_cycle_limit) {
-      rec_.cause = Cause::kTimeout;
-    } else {
-      return false;
-    }
-    if (shot) {
-      rec_.shot = true;
-      rec_.decision_cycle = shot->time - trial_start_;
-      rec_.decision_distance = shot->goal_distance;
-      rec_.shot_margin = shot->shot_margin;
-      rec_.cycles_to_steal = shot->cycles_to_steal;
-      rec_.model_shot_speed = shot->model_speed;
-      rec_.model_kicks = shot->model_kicks;
-      rec_.kicks = shot->kicks;
-    }
-    return true;
-  }
-  const TrialRecord& rec() const { return rec_; }
-
- private:
-  TrialRecord rec_;
-  const agent::Agent* striker_ = nullptr;                // the agent reporter_ was cast from
-  const agent::BreakawayStriker* reporter_ = nullptr;  // its shot reports, if any
-  bool released_ = false, rebound_ = false, post_ = false;
-  int shot_time_ = -1;
-  int trial_start_ = 0;  // the world's clock at the trial's start
-};
 
 // The seed of trial index of a shard seeded shard_seed.
 std::uint64_t TrialSeed(std::uint64_t shard_seed, std::uint64_t index) {
@@ -155,8 +136,8 @@ class TrialRunner {
     const bool decisions =
         observer != nullptr && reporter_ != nullptr && observer->WantsDecisions();
     if (reporter_ != nullptr) reporter_->RecordDecisions(decisions);
-    TrialTracker tracker;
-    tracker.Begin(w, seed);
+    TrialJudge judge;
+    judge.Begin(w, seed);
     Commands cmds{};
     *used = 0;
     while (*used < budget) {
@@ -179,8 +160,9 @@ class TrialRunner {
           }
         }
       }
-      if (tracker.Observe(params_, setup_, w, ev, *striker_)) {
-        *rec = tracker.rec();
+      if (judge.Observe(params_, setup_, w, ev,
+                        reporter_ != nullptr ? reporter_->shot() : std::nullopt)) {
+        *rec = judge.record();
         rec->start_time = start_time;
         score_[0] += w.score[0];
         score_[1] += w.score[1];
@@ -196,10 +178,10 @@ class TrialRunner {
   const TrialSetup& setup_;
   std::unique_ptr<agent::Agent> striker_, goalie_;
   World world_;
-  std::array<agent::Seat, 2> seats_;  // the striker's and the goalie's
+  std::array<agent::Seat, 2> seats_;   // the striker's and the goalie's
   agent::BreakawayStriker* reporter_;  // the striker's reports (nullptr: it has none)
   World before_;                       // with decisions observed: the world before the step
-  std::array<int, 2> score_{};        // the pairing's score before this trial
+  std::array<int, 2> score_{};         // the pairing's score before this trial
 };
 
 // a trial's fingerprint
@@ -294,7 +276,7 @@ PairingResult RunPairing(const Params& params, const agent::StrategySpec& strike
     c += used;
     r.cycles += used;
     time += runner.world().time;  // the trial's clock (it stands still in stoppages)
-    if (!done) break;  // cut off by the end of the budget: not counted
+    if (!done) break;             // cut off by the end of the budget: not counted
     rec.index = index;
     ++r.attempts;
     switch (OutcomeOf(rec.cause)) {

@@ -84,6 +84,42 @@ TEST(WorldModelTest, UpdatingInPlaceEqualsAFreshModelEveryCycle) {
   EXPECT_GT(m.belief().time(), 50);
 }
 
+TEST(WorldModelTest, UpdatingOnlyTheEnabledSlotsEqualsTheFullUpdate) {
+  const Params p = Params::Rcss19();
+  World w = ThreePlayers(p);
+  const int slots[] = {SlotOf(Side::kLeft, 9), SlotOf(Side::kLeft, 7), SlotOf(Side::kRight, 1)};
+  WorldModel full(Side::kLeft, 9), some(Side::kLeft, 9);
+  some.UpdateFromFullState(w);  // the full update once, as after Forget
+  Commands cmds{};
+  for (int c = 0; c < 80; ++c) {
+    full.UpdateFromFullState(w);
+    some.UpdateFromFullState(w, slots);
+    const Belief& a = full.belief();
+    const Belief& b = some.belief();
+    ASSERT_EQ(a.time(), b.time());
+    ASSERT_EQ(a.play_mode(), b.play_mode());
+    ASSERT_EQ(a.ball().pos, b.ball().pos);
+    ASSERT_EQ(a.ball().vel, b.ball().vel);
+    ASSERT_EQ(a.stamina(), b.stamina());
+    ASSERT_EQ(a.holding_ball(), b.holding_ball());
+    for (int s = 0; s < kMaxPlayers; ++s) {
+      const PlayerBelief& x = a.identified()[s];
+      const PlayerBelief& y = b.identified()[s];
+      ASSERT_EQ(x.known, y.known) << s;
+      if (!x.known) continue;
+      ASSERT_EQ(x.pos, y.pos);
+      ASSERT_EQ(x.vel, y.vel);
+      ASSERT_EQ(x.body, y.body);
+    }
+    cmds[slots[0]].body = BodyCommand::Dash(100.0, c * 7.0);
+    cmds[slots[1]].body = c % 3 == 0 ? BodyCommand::Turn(30.0) : BodyCommand::Dash(60.0);
+    cmds[slots[2]].body = BodyCommand::Dash(40.0);
+    Step(p, w, cmds);
+  }
+  // the players moved: the comparison was of changing beliefs
+  EXPECT_GT(w.player(Side::kLeft, 9).pos.dist(Vec2{20.0, 3.0}), 5.0);
+}
+
 TEST(WorldModelTest, SightAgesWhatIsNotSeenAndKeepsUnnumberedPlayersApart) {
   WorldModel m(Side::kLeft, 9);
   std::vector<PlayerSighting> seen = {

@@ -58,6 +58,10 @@ class WorldModel {
   // age 0, nothing unidentified), touching only what changes from cycle to cycle (allocates
   // nothing).
   void UpdateFromFullState(const World& world);
+  // The same for a world whose enabled players are exactly those in slots, when no other player
+  // is known to the model (a full update after Forget made it so): touches only those slots, so
+  // a game of three players does not pay for 22 (the environments' update every cycle).
+  void UpdateFromFullState(const World& world, std::span<const int> slots);
 
   // Brings the belief to sight.time from what was seen: the agent itself as given; each
   // identified player seen (side and number known) at age 0, keeping its last velocity and body
@@ -69,6 +73,9 @@ class WorldModel {
   void UpdateFromSight(const Sight& sight);
 
  private:
+  // the full state's time, mode, ball and the agent's own values
+  void UpdateRest(const World& world);
+
   Belief belief_;
 };
 

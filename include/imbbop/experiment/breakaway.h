@@ -8,12 +8,14 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string_view>
 #include <vector>
 
 #include "imbbop/agent/breakaway_report.h"
 #include "imbbop/agent/strategy.h"
 #include "imbbop/sim/params.h"
+#include "imbbop/sim/step.h"
 #include "imbbop/sim/world.h"
 
 namespace imbbop::experiment {
@@ -89,6 +91,26 @@ struct TrialRecord {
   int kicks = 0;                  // kick commands from the decision to the ball leaving
   double goalie_x = 0.0;          // m, where the goalie got the ball (caught; else 0)
   double goalie_y = 0.0;          // m
+};
+
+// One trial's accounting, cycle by cycle, as the study judges it: a goal by the left, a catch
+// by the goalie (right 1), the end of play_on, or trial_cycle_limit cycles.
+class TrialJudge {
+ public:
+  // Starts a trial seeded seed whose start is w (record() is reset).
+  void Begin(const World& w, std::uint64_t seed);
+  // After each step (w after it, ev its events) with the striker's shot report (nullopt: none
+  // so far, or a striker that reports none): true once the trial is over (record() holds it).
+  bool Observe(const Params& params, const TrialSetup& setup, const World& w, const Events& ev,
+               const std::optional<agent::ShotRecord>& shot);
+  // The record so far (cycles counted; cause and shot complete once Observe said over).
+  const TrialRecord& record() const { return rec_; }
+
+ private:
+  TrialRecord rec_;
+  bool released_ = false, rebound_ = false, post_ = false;
+  int shot_time_ = -1;
+  int trial_start_ = 0;  // the world's clock at the trial's start
 };
 
 // The totals of one striker-goalie pairing.
