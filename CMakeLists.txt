@@ -96,7 +96,8 @@ imbbop_add_layer(agent
   SOURCES src/agent/belief.cc src/agent/world_model.cc src/agent/skills.cc src/agent/strategy.cc src/agent/striker.cc
           src/agent/formation.cc src/agent/team.cc src/agent/team_player.cc
           src/agent/team_goalie.cc
-          src/agent/goalie.cc src/agent/random_agent.cc ${IMBBOP_STRATEGY_SOURCES}
+          src/agent/goalie.cc src/agent/random_agent.cc src/agent/learner.cc
+          ${IMBBOP_STRATEGY_SOURCES}
   DEPS imbbop::model)
 target_include_directories(imbbop_agent PRIVATE
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated/agent>)
@@ -116,13 +117,18 @@ imbbop_add_layer(experiment
           src/experiment/game.cc src/experiment/match.cc src/experiment/games.cc
   DEPS imbbop::agent imbbop::io PRIVATE fmt::fmt)
 
+# the learning environments (the breakaway trial driven by actions from outside)
+imbbop_add_layer(env
+  SOURCES src/env/breakaway_env.cc
+  DEPS imbbop::experiment)
+
 install(DIRECTORY include/imbbop DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 # imbbop::imbbop: every layer at once (the CLI executable owns the plain name "imbbop")
 add_library(imbbop_umbrella INTERFACE)
 add_library(imbbop::imbbop ALIAS imbbop_umbrella)
 set_target_properties(imbbop_umbrella PROPERTIES EXPORT_NAME imbbop)
 target_link_libraries(imbbop_umbrella INTERFACE imbbop::geom imbbop::sim imbbop::model imbbop::io
-                      imbbop::agent imbbop::draw imbbop::experiment)
+                      imbbop::agent imbbop::draw imbbop::experiment imbbop::env)
 install(TARGETS imbbop_umbrella EXPORT imbbopTargets)
 
 install(EXPORT imbbopTargets NAMESPACE imbbop:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/imbbop)

@@ -26,8 +26,10 @@ LAYERS = {
     "agent": {"io", "model", "sim", "geom"},
     "draw": {"io", "model", "sim", "geom"},
     "experiment": {"agent", "io", "model", "sim", "geom"},
+    "env": {"experiment", "agent", "io", "model", "sim", "geom"},
     "tools": {"experiment", "draw", "agent", "io", "model", "sim", "geom"},
-    "bench": {"experiment", "draw", "agent", "io", "model", "sim", "geom"},
+    "python": {"env", "experiment", "draw", "agent", "io", "model", "sim", "geom"},
+    "bench": {"env", "experiment", "draw", "agent", "io", "model", "sim", "geom"},
 }
 # agent-layer headers that may see the World: they connect agents to the simulator
 AGENT_WORLD_OK = {"include/imbbop/agent/world_model.h", "include/imbbop/agent/game_loop.h"}
@@ -46,6 +48,8 @@ def layer_of(rel):
         return "tools"
     if parts[0] == "bench":
         return "bench"
+    if parts[0] == "python":
+        return "python"
     return None
 
 
@@ -81,7 +85,7 @@ def main():
     root = os.path.abspath(sys.argv[1] if len(sys.argv) > 1 else
                            os.path.join(os.path.dirname(__file__), ".."))
     files = []
-    for top in ("include/imbbop", "src", "tools/imbbop", "bench"):
+    for top in ("include/imbbop", "src", "tools/imbbop", "bench", "python/src"):
         for d, _, names in os.walk(os.path.join(root, top)):
             files += [os.path.relpath(os.path.join(d, n), root) for n in names if n.endswith(EXTS)]
     if not files:
