@@ -112,6 +112,11 @@ class LearnerStrikerImpl : public LearnerStriker {
   explicit LearnerStrikerImpl(double noise_z) : core_(noise_z) {}
   void Choose(StrikerChoice choice) override { core_.Choose(choice); }
   void set_teammate(int slot) override { core_.set_teammate(slot); }
+  void ShareModelsWith(const LearnerStriker& other) override {
+    if (const auto* o = dynamic_cast<const LearnerStrikerImpl*>(&other); o != nullptr) {
+      core_.ShareModels(o->core_.models());
+    }
+  }
   StrikerPreview Preview(const Belief& belief) const override { return core_.Rate(belief); }
   void Reset() override { core_.Reset(); }
   std::string Spec() const override { return "learner"; }

@@ -68,11 +68,17 @@ void ShotContext::Rate() const {
   blocking_point_ = e.blocking_point;
 }
 
+StrikerModels::StrikerModels(const Params& params)
+    : planner(params),
+      left(params, Options(model::IdealShot(params), Side::kLeft)),
+      right(params, Options(left.teammate_shot(), Side::kRight)) {}
+
 void Striker::OnStart() {
   const Params& p = params();
-  planner_.emplace(p);
-  left_.emplace(p, Options(model::IdealShot(p), Side::kLeft));
-  right_.emplace(p, Options(left_->teammate_shot(), Side::kRight));
+  if (!models_) models_ = std::make_shared<const StrikerModels>(p);
+  planner_ = &models_->planner;
+  left_ = &models_->left;
+  right_ = &models_->right;
 }
 
 void Striker::Reset() {

@@ -3,6 +3,7 @@
 // shoot, then kicks as hard as it can at the shot-target (the paper's "Breakaways").
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -33,6 +34,15 @@ StrikerOptions StrikerOptionsOf(const StrategySpec& spec);
 ParamSpec NoiseZParam();
 
 class Striker;
+
+// What a striker builds from the parameters once (the kick planner's tables, the ideal goalie
+// models): shareable between strikers of the same Params in one thread (the planner fills its
+// tables lazily).
+struct StrikerModels {
+  explicit StrikerModels(const Params& params);
+  model::KickPlanner planner;    // the striker's own kicks: the shot it makes
+  model::ShotModel left, right;  // the ideal goalie model attacking either goal
+};
 
 // What a striker decides from, each cycle it has the ball. The shot it would make now (its own
 // kick plan, rated by the ideal goalie) is planned only when first asked for, so a strategy
@@ -92,6 +102,12 @@ class Striker : public Agent, public BreakawayStriker {
   }
   const DecisionRecord* last_decision() const override { return decided_ ? &record_ : nullptr; }
 
+  // Uses models (built for the same Params) instead of building its own in Start: many
+  // strikers in one thread then build them once. Call before Start.
+  void ShareModels(std::shared_ptr<const StrikerModels> models) { models_ = std::move(models); }
+  // The models it uses (null before Start).
+  const std::shared_ptr<const StrikerModels>& models() const { return models_; }
+
   // What Decide would do on a belief, computed without changing any state.
   struct Preview {
     bool kickable = false;    // the ball is within the kickable area
@@ -149,9 +165,10 @@ class Striker : public Agent, public BreakawayStriker {
               bool at_end);
 
   StrikerOptions options_;
-  // built by OnStart:
-  std::optional<model::KickPlanner> planner_;     // the striker's own kicks: the shot it makes
-  std::optional<model::ShotModel> left_, right_;  // the ideal goalie model attacking either goal
+  // built by OnStart (or shared, ShareModels):
+  std::shared_ptr<const StrikerModels> models_;
+  const model::KickPlanner* planner_ = nullptr;                // models_->planner
+  const model::ShotModel *left_ = nullptr, *right_ = nullptr;  // models_->left, right
   bool shooting_ = false;                         // between the first and the final kick of a shot
   model::ShotPlan committed_;  // the shot being made (its plan when it began, or re-planned)
   int kicks_done_ = 0;         // kicks of committed_ sent

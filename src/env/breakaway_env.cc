@@ -181,8 +181,11 @@ struct BreakawayEnv::Impl {
     std::string name;                                  // "learner 0 (striker, left 9)"
   };
 
-  explicit Impl(const EnvConfig& c) {
-    if (c.model_features) {  // (IdealShot is a search: only when the features need it)
+  Impl(const EnvConfig& c, const Impl* share) {
+    if (share != nullptr) {
+      ideal = share->ideal;
+      shots = share->shots;
+    } else if (c.model_features) {  // (IdealShot is a search: only when the features need it)
       ideal = model::IdealShot(c.params);
       shots.emplace(c.params, ShotOptionsOf(ideal));
     }
@@ -207,9 +210,11 @@ struct BreakawayEnv::Impl {
   experiment::TrialJudge judge;
 };
 
-BreakawayEnv::BreakawayEnv(const EnvConfig& config) : config_(config) {
+BreakawayEnv::BreakawayEnv(const EnvConfig& config) : BreakawayEnv(config, nullptr) {}
+
+BreakawayEnv::BreakawayEnv(const EnvConfig& config, const BreakawayEnv* share) : config_(config) {
   ValidateConfig(config_);
-  impl_ = std::make_unique<Impl>(config_);
+  impl_ = std::make_unique<Impl>(config_, share != nullptr ? share->impl_.get() : nullptr);
   Impl& m = *impl_;
   const Params& params = config_.params;
   const int seats = Seats(config_);
@@ -233,6 +238,9 @@ BreakawayEnv::BreakawayEnv(const EnvConfig& config) : config_(config) {
       if (high && si.striker) {
         auto a = agent::MakeLearnerStriker(config_.noise_z);
         a->set_teammate(teammate);
+        if (share != nullptr) {
+          a->ShareModelsWith(*share->impl_->info[static_cast<std::size_t>(s)].learner_striker);
+        }
         si.learner_striker = a.get();
         si.agent = std::move(a);
       } else if (high) {
@@ -545,7 +553,11 @@ void BreakawayEnv::Observe(int seat, std::span<double> out) const {
 VectorEnv::VectorEnv(const EnvConfig& config, int n) {
   if (n < 1) Bad("VectorEnv: n is " + std::to_string(n) + ", at least 1");
   envs_.reserve(static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i) envs_.push_back(std::make_unique<BreakawayEnv>(config));
+  // the first builds what depends on the parameters alone; the others share it
+  envs_.push_back(std::make_unique<BreakawayEnv>(config));
+  for (int i = 1; i < n; ++i) {
+    envs_.push_back(std::unique_ptr<BreakawayEnv>(new BreakawayEnv(config, envs_[0].get())));
+  }
   seeds_.resize(static_cast<std::size_t>(n));
   reset_next_.assign(static_cast<std::size_t>(n), 0);
 }

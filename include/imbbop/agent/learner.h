@@ -48,6 +48,10 @@ class LearnerStriker : public Agent, public BreakawayStriker {
   virtual void Choose(StrikerChoice choice) = 0;
   // The teammate a pass goes to and the support spot is taken against (slot, -1: none).
   virtual void set_teammate(int slot) = 0;
+  // Uses the kick planner and ideal goalie models of other (a started learner striker of the
+  // same Params) instead of building its own; call before Start. Many strikers in one thread
+  // then build them once (the results are the same).
+  virtual void ShareModelsWith(const LearnerStriker& other) = 0;
   // What the next Act on belief would rate (the same plan a kShoot then executes). Changes no
   // state: Act after it decides as it would without it.
   virtual StrikerPreview Preview(const Belief& belief) const = 0;

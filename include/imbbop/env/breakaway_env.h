@@ -146,6 +146,11 @@ class BreakawayEnv {
   std::uint64_t seed() const { return record_.seed; }
 
  private:
+  friend class VectorEnv;
+  // As BreakawayEnv(config), sharing with share (if not null; of the same config) what is built
+  // from the parameters: the ideal shot, the learner strikers' planner and models.
+  BreakawayEnv(const EnvConfig& config, const BreakawayEnv* share);
+
   struct Impl;
   EnvConfig config_;
   World world_;
