@@ -8,6 +8,14 @@ option(IMBBOP_TOOLS "Build the imbbop command-line program" ${PROJECT_IS_TOP_LEV
 option(IMBBOP_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 # warnings are errors in imbbop's own build, not in a project that adds imbbop as a subdirectory
 option(IMBBOP_WERROR "Treat warnings as errors" ${PROJECT_IS_TOP_LEVEL})
+# the Python module (pybind11, Debian's pybind11-dev and python3-dev; not with the sanitizers:
+# an extension module under ASan needs the runtime preloaded into the interpreter)
+if(IMBBOP_SANITIZE)
+  set(IMBBOP_PYTHON_DEFAULT OFF)
+else()
+  set(IMBBOP_PYTHON_DEFAULT ${PROJECT_IS_TOP_LEVEL})
+endif()
+option(IMBBOP_PYTHON "Build the Python module imbbop (pybind11)" ${IMBBOP_PYTHON_DEFAULT})
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -178,6 +186,11 @@ endif()
 if(IMBBOP_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+# after enable_testing: python/ registers its pytest files as tests
+if(IMBBOP_PYTHON)
+  add_subdirectory(python)
 endif()
 
 if(IMBBOP_BENCH)

@@ -8,7 +8,7 @@ FUZZ_SECONDS ?= 60
 JOBS       ?= $(shell nproc 2>/dev/null || echo 2)
 CMAKE_ARGS ?=
 
-.PHONY: all setup configure build run test test-sanitize fuzz bench format clean
+.PHONY: all setup configure build run test test-sanitize fuzz bench python python-install format clean
 
 all: build
 
@@ -46,8 +46,16 @@ fuzz: setup
 bench: build
 	./$(BUILD)/bench/imbbop_bench
 
+# the Python module, ready in $(BUILD)/python: PYTHONPATH=$(BUILD)/python /usr/bin/python3
+python: configure
+	cmake --build $(BUILD) -j $(JOBS) --target _imbbop
+
+# the Python package installed for Debian's python3 (pip's --user scheme; README "Python")
+python-install: setup
+	/usr/bin/python3 -m pip install --no-build-isolation --user --break-system-packages .
+
 format:
-	find include src tools tests bench -name '*.h' -o -name '*.cc' | xargs clang-format -i
+	find include src tools tests bench python/src -name '*.h' -o -name '*.cc' | xargs clang-format -i
 
 clean:
 	rm -rf $(BUILD) $(BUILD_ASAN) $(BUILD_FUZZ)

@@ -7,6 +7,7 @@ packages=(
   libgtest-dev libgmock-dev googletest libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libfmt-dev
   python3 python3-matplotlib
+  python3-dev pybind11-dev python3-numpy python3-setuptools python3-wheel python3-pip
   chromium chromium-driver python3-selenium python3-pytest
 )
 
