@@ -42,29 +42,6 @@ std::span<std::uint8_t> Span(U8& a, py::ssize_t n, const char* what) {
   return {a.mutable_data(), static_cast<std::size_t>(n)};
 }
 
-// A trial record as a dict (the study's --trials columns, units m, m/cycle, cycles).
-py::dict RecordDict(const experiment::TrialRecord& r) {
-  py::dict d;
-  d["seed"] = r.seed;
-  d["outcome"] = std::string(experiment::OutcomeName(experiment::OutcomeOf(r.cause)));
-  d["cause"] = std::string(experiment::CauseName(r.cause));
-  d["cycles"] = r.cycles;
-  d["start_x"] = r.start_x;
-  d["start_y"] = r.start_y;
-  d["shot"] = r.shot;
-  d["decision_cycle"] = r.decision_cycle;
-  d["decision_distance"] = r.decision_distance;
-  d["shot_margin"] = r.shot_margin;
-  d["cycles_to_steal"] = r.cycles_to_steal;
-  d["model_shot_speed"] = r.model_shot_speed;
-  d["model_kicks"] = r.model_kicks;
-  d["shot_speed"] = r.shot_speed;
-  d["kicks"] = r.kicks;
-  d["goalie_x"] = r.goalie_x;
-  d["goalie_y"] = r.goalie_y;
-  return d;
-}
-
 // i as an index of v's environments, or IndexError.
 int Index(const VectorEnv& v, int i) {
   if (i < 0 || i >= v.size()) {
@@ -167,7 +144,7 @@ void BindEnv(py::module_& m) {
       .def_property_readonly("cycles", &BreakawayEnv::cycles, "cycles of this trial")
       .def_property_readonly("seed", &BreakawayEnv::seed, "the trial's world seed")
       .def(
-          "record", [](const BreakawayEnv& e) { return RecordDict(e.record()); },
+          "record", [](const BreakawayEnv& e) { return TrialRecordDict(e.record()); },
           "the trial's record (complete once done)")
       .def("slot", &BreakawayEnv::slot, py::arg("seat"), "the player slot of seat")
       .def(
@@ -222,7 +199,7 @@ void BindEnv(py::module_& m) {
       .def_property_readonly("size", &VectorEnv::size, "the number of environments")
       .def(
           "record",
-          [](const VectorEnv& v, int i) { return RecordDict(v.env(Index(v, i)).record()); },
+          [](const VectorEnv& v, int i) { return TrialRecordDict(v.env(Index(v, i)).record()); },
           py::arg("i"), "environment i's trial record")
       .def(
           "cycles", [](const VectorEnv& v, int i) { return v.env(Index(v, i)).cycles(); },

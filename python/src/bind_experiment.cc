@@ -187,32 +187,6 @@ py::dict TrialsDict(const std::vector<experiment::TrialRecord>& t) {
   return d;
 }
 
-py::dict RecordDict(const experiment::TrialRecord& r) {
-  py::dict d;
-  d["cell"] = r.cell;
-  d["shard"] = r.shard;
-  d["index"] = r.index;
-  d["seed"] = r.seed;
-  d["start_time"] = r.start_time;
-  d["start_x"] = r.start_x;
-  d["start_y"] = r.start_y;
-  d["cause"] = std::string(experiment::CauseName(r.cause));
-  d["outcome"] = std::string(experiment::OutcomeName(experiment::OutcomeOf(r.cause)));
-  d["cycles"] = r.cycles;
-  d["shot"] = r.shot;
-  d["decision_cycle"] = r.decision_cycle;
-  d["decision_distance"] = r.decision_distance;
-  d["shot_margin"] = r.shot_margin;
-  d["cycles_to_steal"] = r.cycles_to_steal;
-  d["model_shot_speed"] = r.model_shot_speed;
-  d["model_kicks"] = r.model_kicks;
-  d["shot_speed"] = r.shot_speed;
-  d["kicks"] = r.kicks;
-  d["goalie_x"] = r.goalie_x;
-  d["goalie_y"] = r.goalie_y;
-  return d;
-}
-
 agent::StrategySpec OneStrategy(const std::string& text, agent::Role role) {
   return agent::ParseStrategy(text, role);
 }
@@ -392,7 +366,7 @@ void BindExperiment(py::module_& m) {
           py::gil_scoped_release release;
           r = experiment::ReplayTrial(p, s, g, trial_seed, start_time, setup);
         }
-        return RecordDict(r);
+        return TrialRecordDict(r);
       },
       py::arg("striker"), py::arg("goalie"), py::arg("trial_seed"), py::arg("params") = py::none(),
       py::arg("start_time") = 0, py::arg("start_distance") = 30.0,

@@ -1,5 +1,7 @@
 #include "convert.h"
 
+#include "imbbop/experiment/breakaway.h"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -78,6 +80,32 @@ Side ToSide(std::string_view s) {
 
 std::string_view SideName(Side s) {
   return s == Side::kLeft ? "left" : s == Side::kRight ? "right" : "neutral";
+}
+
+py::dict TrialRecordDict(const experiment::TrialRecord& r) {
+  py::dict d;
+  d["cell"] = r.cell;
+  d["shard"] = r.shard;
+  d["index"] = r.index;
+  d["seed"] = r.seed;
+  d["start_time"] = r.start_time;
+  d["start_x"] = r.start_x;
+  d["start_y"] = r.start_y;
+  d["cause"] = std::string(experiment::CauseName(r.cause));
+  d["outcome"] = std::string(experiment::OutcomeName(experiment::OutcomeOf(r.cause)));
+  d["cycles"] = r.cycles;
+  d["shot"] = r.shot;
+  d["decision_cycle"] = r.decision_cycle;
+  d["decision_distance"] = r.decision_distance;
+  d["shot_margin"] = r.shot_margin;
+  d["cycles_to_steal"] = r.cycles_to_steal;
+  d["model_shot_speed"] = r.model_shot_speed;
+  d["model_kicks"] = r.model_kicks;
+  d["shot_speed"] = r.shot_speed;
+  d["kicks"] = r.kicks;
+  d["goalie_x"] = r.goalie_x;
+  d["goalie_y"] = r.goalie_y;
+  return d;
 }
 
 }  // namespace imbbop::python

@@ -12,6 +12,10 @@
 #include "imbbop/sim/play_mode.h"
 #include "imbbop/sim/world.h"
 
+namespace imbbop::experiment {
+struct TrialRecord;
+}
+
 namespace imbbop::python {
 
 // imbbop.World: a world with the parameters it steps with (bind_sim.cc binds it; the
@@ -31,6 +35,10 @@ pybind11::object ToPython(const nlohmann::json& j);
 Vec2 ToVec2(pybind11::handle h, std::string_view what);
 // (x, y) as a tuple of floats.
 pybind11::tuple FromVec2(Vec2 v);
+
+// A breakaway trial's record (experiment::TrialRecord) as a dict: the --trials columns by name,
+// cause and outcome by name (units m, m/cycle, cycles).
+pybind11::dict TrialRecordDict(const experiment::TrialRecord& r);
 
 // "left" / "right" (also "l" / "r") as a Side; throws ValueError otherwise.
 Side ToSide(std::string_view s);
