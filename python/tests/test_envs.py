@@ -345,3 +345,25 @@ def test_gymnasium_registration_when_available():
     env = gymnasium.make("imbbop/Breakaway-v0")
     obs, _ = env.reset(seed=1)
     assert env.observation_space.contains(obs)
+
+
+def test_registers_with_gymnasium_when_it_imports(monkeypatch):
+    """Without the real package: a stand-in gymnasium module records what imbbop.envs
+    registers on import, and the entry point names the environment class."""
+    import importlib
+    import sys
+    import types
+    calls = []
+    fake = types.ModuleType("gymnasium")
+    fake.register = lambda **kw: calls.append(kw)
+    fake_spaces = types.ModuleType("gymnasium.spaces")
+    monkeypatch.setitem(sys.modules, "gymnasium", fake)
+    monkeypatch.setitem(sys.modules, "gymnasium.spaces", fake_spaces)
+    try:
+        importlib.reload(envs)
+    finally:
+        monkeypatch.undo()
+        importlib.reload(envs)
+    assert calls == [{"id": "imbbop/Breakaway-v0", "entry_point": "imbbop.envs:BreakawayEnv"}]
+    module, name = calls[0]["entry_point"].split(":")
+    assert getattr(importlib.import_module(module), name).__name__ == "BreakawayEnv"
