@@ -201,6 +201,12 @@ def test_bad_configuration_is_refused():
         envs.BreakawayEnv(action_mode="medium")
     with pytest.raises(ValueError):
         envs.BreakawayEnv(profile="rcss3000")
+    with pytest.raises(ValueError, match="start_distance"):
+        envs.BreakawayEnv(start_distance=float("nan"))
+    with pytest.raises(ValueError, match="start_distance 500"):
+        envs.BreakawayEnv(start_distance=500)
+    with pytest.raises(ValueError, match="trial_cycle_limit"):
+        envs.VectorBreakawayEnv(2, trial_cycle_limit=0)
     with pytest.raises(ValueError, match="options"):
         envs.BreakawayEnv().reset(seed=1, options={"x": 1})
 

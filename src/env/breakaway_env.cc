@@ -86,6 +86,20 @@ void ValidateConfig(const EnvConfig& c) {
   if (!std::isfinite(c.noise_z) || c.noise_z < 0.0 || c.noise_z > 5.0) {
     Bad("env config: noise_z " + Num(c.noise_z) + " is outside [0, 5]");
   }
+  // the start as the study's command line allows it
+  const experiment::TrialSetup& t = c.setup;
+  if (!(t.start_distance > 5.0 && t.start_distance <= 50.0)) {
+    Bad("env config: start_distance " + Num(t.start_distance) + " must be in (5, 50] m");
+  }
+  if (!(t.distance_jitter >= 0.0 && t.distance_jitter <= 5.0)) {
+    Bad("env config: distance_jitter " + Num(t.distance_jitter) + " must be in [0, 5] m");
+  }
+  if (!(t.angle_jitter >= 0.0 && t.angle_jitter <= 60.0)) {
+    Bad("env config: angle_jitter " + Num(t.angle_jitter) + " must be in [0, 60] deg");
+  }
+  if (!(t.goalie_depth >= 0.0 && t.goalie_depth <= 5.0)) {
+    Bad("env config: goalie_depth " + Num(t.goalie_depth) + " must be in [0, 5] m");
+  }
   if (c.setup.trial_cycle_limit < 1) {
     Bad("env config: trial_cycle_limit " + std::to_string(c.setup.trial_cycle_limit) +
         " is below 1");

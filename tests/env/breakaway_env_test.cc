@@ -436,6 +436,17 @@ TEST(BreakawayEnv, RejectsBadConfigs) {
   c.learners = {1};
   c.striker = "nonsense";
   EXPECT_THROW(BreakawayEnv{c}, agent::StrategyError);
+  for (const double d : {5.0, 50.5, std::nan("")}) {
+    c = {};
+    c.setup.start_distance = d;
+    EXPECT_THROW(ValidateConfig(c), std::invalid_argument) << d;
+  }
+  c = {};
+  c.setup.angle_jitter = -1.0;
+  EXPECT_THROW(ValidateConfig(c), std::invalid_argument);
+  c = {};
+  c.setup.start_distance = 50.0;
+  EXPECT_NO_THROW(ValidateConfig(c));
   c = {};
   EXPECT_NO_THROW(ValidateConfig(c));
 }
