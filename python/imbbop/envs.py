@@ -241,7 +241,19 @@ class FlatActions:
 
     def contains(self, x):
         x = np.asarray(x)
-        return x.shape == self.shape and bool(np.all(np.isfinite(x)))
+        if x.shape != self.shape or not np.all(np.isfinite(x)):
+            return False
+        if self.config.mode == "high":
+            return bool(np.all((x == np.floor(x)) & (x >= 0) & (x < self.single.n)))
+        kinds = self.single.spaces[0].n
+        for kind, a, b in x:
+            if kind != int(kind) or not 0 <= kind < kinds:
+                return False
+            if kind > 0:
+                box = self.single.spaces[int(kind)]
+                if not box.contains(np.array([a, b][:box.shape[0]])):
+                    return False
+        return True
 
 
 class VectorBreakawayEnv:

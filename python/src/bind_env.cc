@@ -26,15 +26,9 @@ using F64 = py::array_t<double, py::array::c_style>;
 using U8 = py::array_t<std::uint8_t, py::array::c_style>;
 using I64 = py::array_t<std::int64_t, py::array::c_style>;
 
-// A writable contiguous float64 / uint8 buffer of exactly n elements, or ValueError naming it.
-std::span<double> Span(F64& a, py::ssize_t n, const char* what) {
-  if (a.size() != n) {
-    throw py::value_error(std::string(what) + " must have " + std::to_string(n) +
-                          " elements, not " + std::to_string(a.size()));
-  }
-  return {a.mutable_data(), static_cast<std::size_t>(n)};
-}
-std::span<std::uint8_t> Span(U8& a, py::ssize_t n, const char* what) {
+// A writable contiguous buffer of exactly n elements, or ValueError naming it.
+template <class T>
+std::span<T> Span(py::array_t<T, py::array::c_style>& a, py::ssize_t n, const char* what) {
   if (a.size() != n) {
     throw py::value_error(std::string(what) + " must have " + std::to_string(n) +
                           " elements, not " + std::to_string(a.size()));
@@ -185,10 +179,7 @@ void BindEnv(py::module_& m) {
             std::span<double> r = Span(rewards, n * l, "rewards");
             std::span<std::uint8_t> te = Span(terminated, n, "terminated");
             std::span<std::uint8_t> tr = Span(truncated, n, "truncated");
-            if (cycles.size() != n) {
-              throw py::value_error("cycles must have " + std::to_string(n) + " elements");
-            }
-            std::int64_t* cy = cycles.mutable_data();
+            std::span<std::int64_t> cy = Span(cycles, n, "cycles");
             py::gil_scoped_release unlocked;
             v.Step(a, o, r, te, tr);
             for (int i = 0; i < v.size(); ++i) cy[i] = v.env(i).cycles();

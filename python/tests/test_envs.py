@@ -298,6 +298,11 @@ def test_vector_env_rejects_bad_actions():
     with pytest.raises(ValueError, match="choice"):
         v.step(np.array([0, 0, 9, 0]))
     assert v.action_space.contains(v.action_space.sample())
+    assert not v.action_space.contains(np.array([0, 0, 9, 0]))
+    low = envs.VectorBreakawayEnv(2, action_mode="low")
+    assert low.action_space.contains(low.action_space.sample())
+    assert not low.action_space.contains(np.array([[1.0, 250.0, 0.0], [0.0, 0.0, 0.0]]))
+    assert not low.action_space.contains(np.array([[4.0, 0.0, 0.0], [0.0, 0.0, 0.0]]))
 
 
 def test_parallel_two_strikers_and_a_goalie():

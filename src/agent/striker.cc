@@ -160,7 +160,6 @@ void Striker::Prepare(const Belief& b, double across_y, ShotContext& c, int& cho
   const PlayerBelief& me = b.me();
   const BallBelief& ball = b.ball();
   const Vec2 goal = rcss::AttackedGoal(me.side);
-  const double sign = goal.x > 0.0 ? 1.0 : -1.0;
   c.striker_ = this;
   c.belief_ = &b;
   c.goal_distance = ball.pos.dist(goal);
@@ -175,19 +174,23 @@ void Striker::Prepare(const Belief& b, double across_y, ShotContext& c, int& cho
     c.cycles_to_steal =
         model::CyclesToSteal(params, ball.pos, me.pos, g->estimate()).cycles_to_steal;
   }
+  at_end = DribbleEnd(b, across_y, across);
+}
+
+bool Striker::DribbleEnd(const Belief& b, double across_y, Vec2& across) const {
   // dribble toward a point slightly across the front of the goal, on the side away from where
   // the breakaway started (chosen once, so the target does not flip as the ball crosses y = 0);
   // at it, shoot regardless
-  across = Vec2{goal.x - sign * options_.across_x, across_y};
-  at_end = ball.pos.dist(across) < options_.end_radius || sign * ball.pos.x > goal.x * sign - 3.0;
-}
-
-bool Striker::AtEnd(const Belief& b) const {
   const Vec2 goal = rcss::AttackedGoal(b.me().side);
   const double sign = goal.x > 0.0 ? 1.0 : -1.0;
   const Vec2 ball = b.ball().pos;
-  const Vec2 across{goal.x - sign * options_.across_x, AcrossY(b)};
+  across = Vec2{goal.x - sign * options_.across_x, across_y};
   return ball.dist(across) < options_.end_radius || sign * ball.x > goal.x * sign - 3.0;
+}
+
+bool Striker::AtEnd(const Belief& b) const {
+  Vec2 across;
+  return DribbleEnd(b, AcrossY(b), across);
 }
 
 void Striker::PreviewDecision(const Belief& b, Preview& out) const {

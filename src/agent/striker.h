@@ -155,6 +155,9 @@ class Striker : public Agent, public BreakawayStriker {
   // dribble's side across_y (m).
   void Prepare(const Belief& b, double across_y, ShotContext& c, int& chosen, bool& at_end,
                Vec2& across) const;
+  // Whether the ball of b is at the dribble's end (across receives the dribble's end point for
+  // the side across_y, m).
+  bool DribbleEnd(const Belief& b, double across_y, Vec2& across) const;
   // The dribble's side Decide uses on b (chosen on the first decision of a trial).
   double AcrossY(const Belief& b) const;
   // Fills r from this cycle's context c (rating it) before the decision.
@@ -169,7 +172,7 @@ class Striker : public Agent, public BreakawayStriker {
   std::shared_ptr<const StrikerModels> models_;
   const model::KickPlanner* planner_ = nullptr;                // models_->planner
   const model::ShotModel *left_ = nullptr, *right_ = nullptr;  // models_->left, right
-  bool shooting_ = false;                         // between the first and the final kick of a shot
+  bool shooting_ = false;      // between the first and the final kick of a shot
   model::ShotPlan committed_;  // the shot being made (its plan when it began, or re-planned)
   int kicks_done_ = 0;         // kicks of committed_ sent
   Vec2 target_;

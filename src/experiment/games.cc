@@ -22,6 +22,9 @@ namespace {
 using json = nlohmann::ordered_json;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+// the evidence of a claim on the five versions that had too few games
+constexpr const char* kNeedsVersions =
+    "not tested: the five versions against cmu98 with 2 or more games each are needed";
 constexpr int kPaperGames = 9;  // games per version in the paper's Table 1
 constexpr int kPaperVersions = 5;
 
@@ -476,9 +479,7 @@ std::vector<GamesClaim> EvaluateGamesClaims(const GamesResult& r, std::int64_t n
       c.evidence.push_back(line);
       c.evidence.push_back(fmt::format("{} of the 6 pairs significant after Holm", sig));
     } else {
-      c.evidence.push_back(
-          "not tested: the five versions against cmu98 with 2 or more games "
-          "each are needed");
+      c.evidence.push_back(kNeedsVersions);
     }
     out.push_back(std::move(c));
   }
@@ -564,9 +565,7 @@ std::vector<GamesClaim> EvaluateGamesClaims(const GamesResult& r, std::int64_t n
           "game, one-sided 95% bounds [{:.4f}, {:.4f}] per game",
           k, games, own, c.estimate, c.lo, c.hi));
     } else {
-      c.evidence.push_back(
-          "not tested: the five versions against cmu98 with 2 or more games "
-          "each are needed");
+      c.evidence.push_back(kNeedsVersions);
     }
     out.push_back(std::move(c));
   }
